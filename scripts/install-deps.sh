@@ -6,6 +6,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libeigen3-dev libboost-dev
+  libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -1,6 +1,6 @@
 # The library: one target, chassis::chassis. Each domain folder holds one concept per file; the sources are
 # gathered per domain, in the order of their one-way dependencies (docs/architecture.md).
-set(CHASSIS_DOMAINS core tyre mechanics io)
+set(CHASSIS_DOMAINS core tyre mechanics steering suspension ride io)
 set(CHASSIS_SOURCES)
 foreach(domain IN LISTS CHASSIS_DOMAINS)
   file(GLOB domain_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${domain}/*.cpp)
@@ -15,5 +15,9 @@ target_include_directories(chassis
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(chassis PUBLIC cxx_std_20)
 target_link_libraries(chassis PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen Boost::headers)
+# FFTW (road profile synthesis, ride domain) is found through pkg-config; private, re-found in chassisConfig.cmake.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(chassis PRIVATE PkgConfig::FFTW3)
 target_compile_definitions(chassis PRIVATE CHASSIS_VERSION="${PROJECT_VERSION}")
 chassis_set_options(chassis)

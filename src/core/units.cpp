@@ -106,6 +106,8 @@ constexpr std::array kUnits = {
     UnitEntry{"N/rad", Dimension::kCorneringStiffness, 1.0, true},
     UnitEntry{"kN/rad", Dimension::kCorneringStiffness, 1e3, true},
     UnitEntry{"N/deg", Dimension::kCorneringStiffness, 1.0 / kDeg, true},
+    UnitEntry{"V", Dimension::kVoltage, 1.0, true},
+    UnitEntry{"kV", Dimension::kVoltage, 1e3, true},
 };
 
 // Canonical spelling of a unit: trimmed, '*', '.' and the middle dot between factors become one space, runs of
@@ -177,6 +179,7 @@ std::string_view DimensionName(Dimension d) {
     case Dimension::kFrequency: return "frequency";
     case Dimension::kAngularStiffness: return "angular stiffness";
     case Dimension::kCorneringStiffness: return "cornering stiffness";
+    case Dimension::kVoltage: return "voltage";
   }
   return "quantity";
 }

@@ -6,6 +6,9 @@
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/tyre/tyre_designation.hpp"
+#include "chassis/tyre/tyre_radius.hpp"
+#include "io/steering_section.hpp"
+#include "io/suspension_section.hpp"
 #include "io/toml_reader.hpp"
 
 namespace chassis::io {
@@ -61,6 +64,8 @@ mechanics::TyreParameters ReadTyres(TableReader t) {
   p.starting_resistance = t.OptionalNumber("starting_resistance").value_or(p.rolling_resistance);
   p.friction = t.Number("friction", "0.9");
   const auto radius = t.OptionalQuantity("rolling_radius", Dimension::kLength);
+  p.cornering_stiffness = t.OptionalQuantity("cornering_stiffness", Dimension::kCorneringStiffness);
+  p.cornering_stiffness_rear = t.OptionalQuantity("cornering_stiffness_rear", Dimension::kCorneringStiffness);
   std::optional<tyre::TyreDesignation> designation;
   if (!p.size.empty()) {
     try {
@@ -159,6 +164,15 @@ mechanics::Powertrain ReadPowertrain(TableReader t) {
   return p;
 }
 
+mechanics::BrakeParameters ReadBrakes(TableReader t) {
+  mechanics::BrakeParameters b;
+  b.front_share = t.OptionalNumber("front_share");
+  const auto parking = t.OptionalChoice("parking_brake_axle", {"rear", "front"});
+  b.parking_brake = parking == "front" ? mechanics::ParkingBrakeAxle::kFront : mechanics::ParkingBrakeAxle::kRear;
+  t.Finish();
+  return b;
+}
+
 VehicleFile Read(const TomlDocument& doc) {
   VehicleFile file;
   file.source = doc.source();
@@ -171,11 +185,16 @@ VehicleFile Read(const TomlDocument& doc) {
   v.aero = ReadAero(root.Table("aero"), v.mass.cg_height);
   v.tyres = ReadTyres(root.Table("tyres"));
   v.powertrain = ReadPowertrain(root.Table("powertrain"));
+  if (auto brakes = root.OptionalTable("brakes")) v.brakes = ReadBrakes(*brakes);
+  if (auto steering = root.OptionalTable("steering")) file.steering = ReadSteeringSection(*steering);
+  if (auto susp = root.OptionalTable("suspension")) file.suspension = ReadSuspensionSection(*susp);
   root.Finish();
 
   // Ranges and plausibility are the library's (one definition); here they get the line they came from.
   const auto issues = mechanics::CheckVehicle(v);
   if (!issues.empty()) throw InputError(doc.Locate(issues.front()));
+  if (file.steering) CheckSteeringSection(doc, v, *file.steering);
+  if (file.suspension) CheckSuspensionSection(doc, v, *file.suspension);
   return file;
 }
 

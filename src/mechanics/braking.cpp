@@ -60,7 +60,8 @@ Model MakeModel(const Vehicle& v, const BrakingCase& c) {
   if (c.resistances) {
     // TR of Eq. 1.7 with the rolling (not the starting) coefficient: the vehicle is moving while it brakes.
     const auto& a = v.aero;
-    const double drag = AerodynamicDrag(a.air_density, a.drag_coefficient, a.frontal_area, c.speed + c.road.headwind);
+    const double drag =
+        AerodynamicDrag(a.air_density, a.drag_coefficient, a.frontal_area, c.speed + c.road.headwind);
     model.tr = GradientResistance(model.m, c.road.grade) + drag +
                std::max(model.n10 + model.n20, 0.0) * v.tyres.rolling_resistance;
   }
@@ -129,35 +130,48 @@ BrakeLockLimits BrakeLockDecelerations(const Vehicle& v, double beta, double mu,
 
   if (explain) {
     const double g = kStandardGravity;
-    const std::vector<ExplainValue> inputs = {{"beta", beta, ""},          {"mu", mu, ""},
-                                              {"m", model.m, "kg"},        {"k = m h / L", model.k, "kg"},
-                                              {"N_10", model.n10, "N"},    {"N_20", model.n20, "N"},
+    const std::vector<ExplainValue> inputs = {{"beta", beta, ""},       {"mu", mu, ""},
+                                              {"m", model.m, "kg"},     {"k = m h / L", model.k, "kg"},
+                                              {"N_10", model.n10, "N"}, {"N_20", model.n20, "N"},
                                               {"TR", model.tr, "N"}};
-    explain->Add({"Deceleration at which the front axle locks", "book section 1.5.3 with Eqs. 1.29, 1.31",
-                  "beta (m d - TR) = mu (N_10 + k d)  =>  d_f = (mu N_10 + beta TR) / (beta m - mu k)", inputs,
+    explain->Add({"Deceleration at which the front axle locks",
+                  "book section 1.5.3 with Eqs. 1.29, 1.31",
+                  "beta (m d - TR) = mu (N_10 + k d)  =>  d_f = (mu N_10 + beta TR) / (beta m - mu k)",
+                  inputs,
                   {"d_f", r.front_lock ? *r.front_lock / g : 0.0, "g"},
                   r.front_lock ? "" : "beta m <= mu k: the front never locks"});
-    explain->Add({"Deceleration at which the rear axle locks", "book section 1.5.3 with Eqs. 1.29, 1.31",
-                  "(1 - beta) (m d - TR) = mu (N_20 - k d)  =>  d_r = (mu N_20 + (1 - beta) TR) / ((1 - beta) m + mu k)",
-                  inputs, {"d_r", r.rear_lock / g, "g"}, ""});
-    explain->Add({"Ideal deceleration (both axles at mu together)", "book section 1.5.3",
-                  "d_ideal = (mu (N_10 + N_20) + TR) / m", {{"mu", mu, ""}, {"N_10 + N_20", total, "N"}},
+    explain->Add({"Deceleration at which the rear axle locks",
+                  "book section 1.5.3 with Eqs. 1.29, 1.31",
+                  "(1 - beta) (m d - TR) = mu (N_20 - k d)  =>  d_r = (mu N_20 + (1 - beta) TR) / ((1 - "
+                  "beta) m + mu k)",
+                  inputs,
+                  {"d_r", r.rear_lock / g, "g"},
+                  ""});
+    explain->Add({"Ideal deceleration (both axles at mu together)",
+                  "book section 1.5.3",
+                  "d_ideal = (mu (N_10 + N_20) + TR) / m",
+                  {{"mu", mu, ""}, {"N_10 + N_20", total, "N"}},
                   {"d_ideal", r.ideal_deceleration / g, "g"},
                   "the ideal front share there is " + text::FormatNumber(r.ideal_front_share_at_mu, 3)});
-    explain->Add({"Greatest stable deceleration", "front before rear",
+    explain->Add({"Greatest stable deceleration",
+                  "front before rear",
                   r.stable ? "front locks first: d_stable = d_ideal (rear rolls until both are at mu)"
                            : "rear locks first: d_stable = d_r",
-                  {{"first to lock", r.first_to_lock == "front" ? 1.0 : r.first_to_lock == "rear" ? 2.0 : 0.0,
+                  {{"first to lock",
+                    r.first_to_lock == "front"  ? 1.0
+                    : r.first_to_lock == "rear" ? 2.0
+                                                : 0.0,
                     "(1 front, 2 rear, 0 both)"}},
                   {"d_stable", r.max_stable_deceleration / g, "g"},
-                  r.critical_friction ? "both lock together at mu = " + text::FormatNumber(*r.critical_friction, 3)
-                                      : ""});
+                  r.critical_friction
+                      ? "both lock together at mu = " + text::FormatNumber(*r.critical_friction, 3)
+                      : ""});
   }
   return r;
 }
 
-BrakingAnalysis AnalyseBraking(const Vehicle& v, double mu, const BrakingCase& c, std::optional<double> front_share,
-                               Explanation* explain) {
+BrakingAnalysis AnalyseBraking(const Vehicle& v, double mu, const BrakingCase& c,
+                               std::optional<double> front_share, Explanation* explain) {
   CheckFriction(mu);
   const Model model = MakeModel(v, c);
   BrakingAnalysis a;
@@ -169,17 +183,22 @@ BrakingAnalysis AnalyseBraking(const Vehicle& v, double mu, const BrakingCase& c
   for (int i = 0; i <= n; ++i) a.ideal_curve.push_back(IdealBrakeDistribution(v, d_ideal * i / n, c));
   if (explain) {
     const IdealBrakeForces& last = a.ideal_curve.back();
-    explain->Add({"Ideal distribution at the friction limit", "book Eqs. 1.29, 1.31",
+    explain->Add({"Ideal distribution at the friction limit",
+                  "book Eqs. 1.29, 1.31",
                   "B_f / B = N_1 / (N_1 + N_2), N_1 = N_10 + m d h / L",
-                  {{"d", last.deceleration, "m/s^2"}, {"N_1", last.front_load, "N"}, {"N_2", last.rear_load, "N"},
+                  {{"d", last.deceleration, "m/s^2"},
+                   {"N_1", last.front_load, "N"},
+                   {"N_2", last.rear_load, "N"},
                    {"B", last.brake_force, "N"}},
-                  {"B_f / B", last.front_share, ""}, "both axles at the same friction demand"});
+                  {"B_f / B", last.front_share, ""},
+                  "both axles at the same friction demand"});
   }
   if (a.front_share) {
     if (explain) explain->Section("Fixed brake balance: lock limits and adhesion utilisation");
     a.locks = BrakeLockDecelerations(v, *a.front_share, mu, c, explain);
     const double d_end = std::min(1.2 * mu * kStandardGravity, 30.0);
-    for (int i = 0; i <= n; ++i) a.utilisation.push_back(BrakeAdhesionUtilisation(v, *a.front_share, d_end * i / n, c));
+    for (int i = 0; i <= n; ++i)
+      a.utilisation.push_back(BrakeAdhesionUtilisation(v, *a.front_share, d_end * i / n, c));
   }
   return a;
 }

@@ -14,7 +14,8 @@ AxleLoads DAlembertAxleLoads(const Vehicle& v, double acceleration, double speed
   const double h_a = aero.centre_of_pressure_height;
   const double air = speed + road.headwind;
   const double drag = AerodynamicDrag(aero.air_density, aero.drag_coefficient, aero.frontal_area, air);
-  const double lift_f = AerodynamicLift(aero.air_density, aero.lift_coefficient_front, aero.frontal_area, air);
+  const double lift_f =
+      AerodynamicLift(aero.air_density, aero.lift_coefficient_front, aero.frontal_area, air);
   const double lift_r = AerodynamicLift(aero.air_density, aero.lift_coefficient_rear, aero.frontal_area, air);
   const double weight_normal = m * g * std::cos(road.grade);
   // The pseudo-force m a and the downhill weight component both act along the road at the CG height.
@@ -28,16 +29,27 @@ AxleLoads DAlembertAxleLoads(const Vehicle& v, double acceleration, double speed
   out.transfer = m * g * b / L - out.front;
 
   if (explain) {
-    const std::vector<ExplainValue> inputs = {
-        {"m", m, "kg"},           {"theta", road.grade * 180.0 / kPi, "deg"}, {"a_x", acceleration, "m/s^2"},
-        {"a", a, "m"},            {"b", b, "m"},                              {"h", h, "m"},
-        {"L", L, "m"},            {"D", drag, "N"},                           {"h_a", h_a, "m"}};
-    explain->Add({"Rear axle load, moments about the front contact (d'Alembert)", "book Eqs. 1.28-1.29",
-                  "N_2 = [m g cos(theta) a + (m g sin(theta) + m a_x) h + D h_a] / L - L_r", inputs,
-                  {"N_2", out.rear, "N"}, "the inertia pseudo-force m a_x acts rearwards at the CG"});
-    explain->Add({"Front axle load, moments about the rear contact (d'Alembert)", "book Eqs. 1.30-1.31",
-                  "N_1 = [m g cos(theta) b - (m g sin(theta) + m a_x) h - D h_a] / L - L_f", inputs,
-                  {"N_1", out.front, "N"}, ""});
+    const std::vector<ExplainValue> inputs = {{"m", m, "kg"},
+                                              {"theta", road.grade * 180.0 / kPi, "deg"},
+                                              {"a_x", acceleration, "m/s^2"},
+                                              {"a", a, "m"},
+                                              {"b", b, "m"},
+                                              {"h", h, "m"},
+                                              {"L", L, "m"},
+                                              {"D", drag, "N"},
+                                              {"h_a", h_a, "m"}};
+    explain->Add({"Rear axle load, moments about the front contact (d'Alembert)",
+                  "book Eqs. 1.28-1.29",
+                  "N_2 = [m g cos(theta) a + (m g sin(theta) + m a_x) h + D h_a] / L - L_r",
+                  inputs,
+                  {"N_2", out.rear, "N"},
+                  "the inertia pseudo-force m a_x acts rearwards at the CG"});
+    explain->Add({"Front axle load, moments about the rear contact (d'Alembert)",
+                  "book Eqs. 1.30-1.31",
+                  "N_1 = [m g cos(theta) b - (m g sin(theta) + m a_x) h - D h_a] / L - L_f",
+                  inputs,
+                  {"N_1", out.front, "N"},
+                  ""});
   }
   return out;
 }

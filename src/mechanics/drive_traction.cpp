@@ -12,23 +12,25 @@ namespace {
 
 void CheckState(double acceleration, double speed) {
   ParameterChecker c;
-  c.InRange("acceleration", acceleration, Range::Closed(-30.0, 30.0), units::Dimension::kAcceleration, "m/s^2");
+  c.InRange("acceleration", acceleration, Range::Closed(-30.0, 30.0), units::Dimension::kAcceleration,
+            "m/s^2");
   c.InRange("speed", speed, Range::Closed(0.0, 150.0), units::Dimension::kSpeed, "km/h");
   c.ThrowIfAny();
 }
 
-// The car alone: DynamicAxleLoads and F = m_c a + TR at the given speed, on any grade.
-detail::DriveModel CarModel(const Vehicle& v, double speed, const RoadConditions& road) {
+}  // namespace
+
+namespace detail {
+DriveModel CarDriveModel(const Vehicle& v, double speed, const RoadConditions& road) {
   const double m_c = ContactPatchMass(v);
   return [&v, speed, road, m_c](double acceleration, double grade) {
     RoadConditions r = road;
     r.grade = grade;
     const AxleLoads loads = DynamicAxleLoads(v, acceleration, speed, r);
-    return detail::DriveState{loads.front, loads.rear, m_c * acceleration + TractiveResistance(v, speed, r).total};
+    return DriveState{loads.front, loads.rear, m_c * acceleration + TractiveResistance(v, speed, r).total};
   };
 }
-
-}  // namespace
+}  // namespace detail
 
 std::string DriveDistribution::Name() const {
   if (ideal) return "4WD ideal";
@@ -40,18 +42,21 @@ std::string DriveDistribution::Name() const {
 
 DriveDistribution DriveDistributionOf(const Vehicle& v) {
   switch (v.powertrain.drive) {
-    case DriveLayout::kFrontWheelDrive: return DriveDistribution::FrontWheelDrive();
-    case DriveLayout::kRearWheelDrive: return DriveDistribution::RearWheelDrive();
-    case DriveLayout::kFourWheelDrive: return DriveDistribution::FourWheelDrive(v.powertrain.front_torque_share);
+    case DriveLayout::kFrontWheelDrive:
+      return DriveDistribution::FrontWheelDrive();
+    case DriveLayout::kRearWheelDrive:
+      return DriveDistribution::RearWheelDrive();
+    case DriveLayout::kFourWheelDrive:
+      return DriveDistribution::FourWheelDrive(v.powertrain.front_torque_share);
   }
   return DriveDistribution::FrontWheelDrive();
 }
 
-FrictionDemand DriveFrictionDemand(const Vehicle& v, const DriveDistribution& d, double acceleration, double speed,
-                                   const RoadConditions& road) {
+FrictionDemand DriveFrictionDemand(const Vehicle& v, const DriveDistribution& d, double acceleration,
+                                   double speed, const RoadConditions& road) {
   CheckState(acceleration, speed);
   detail::CheckDistribution(d);
-  return detail::DemandOf(CarModel(v, speed, road)(acceleration, road.grade), d);
+  return detail::DemandOf(detail::CarDriveModel(v, speed, road)(acceleration, road.grade), d);
 }
 
 TractionCapability MaxTractionAcceleration(const Vehicle& v, const DriveDistribution& d, double friction,
@@ -59,13 +64,13 @@ TractionCapability MaxTractionAcceleration(const Vehicle& v, const DriveDistribu
   CheckState(0.0, speed);
   detail::CheckFriction(friction);
   detail::CheckDistribution(d);
-  return detail::SolveMaxAcceleration(CarModel(v, speed, road), d, friction, road.grade);
+  return detail::SolveMaxAcceleration(detail::CarDriveModel(v, speed, road), d, friction, road.grade);
 }
 
 StartGrade MaxStartGrade(const Vehicle& v, const DriveDistribution& d, double friction) {
   detail::CheckFriction(friction);
   detail::CheckDistribution(d);
-  return detail::SolveMaxStartGrade(CarModel(v, 0.0, {}), d, friction);
+  return detail::SolveMaxStartGrade(detail::CarDriveModel(v, 0.0, {}), d, friction);
 }
 
 }  // namespace chassis::mechanics

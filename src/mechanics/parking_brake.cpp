@@ -27,7 +27,9 @@ double SlopeAngle(double numerator, double denominator) {
 
 }  // namespace
 
-const char* ParkingBrakeAxleName(ParkingBrakeAxle axle) { return axle == ParkingBrakeAxle::kFront ? "front" : "rear"; }
+const char* ParkingBrakeAxleName(ParkingBrakeAxle axle) {
+  return axle == ParkingBrakeAxle::kFront ? "front" : "rear";
+}
 
 ParkingBrakeSlopes SteepestParkingSlopes(const Vehicle& v, ParkingBrakeAxle axle, double mu) {
   CheckFriction(mu);
@@ -54,8 +56,8 @@ ParkingBrakeSlopes SteepestParkingSlopes(const Vehicle& v, ParkingBrakeAxle axle
   return s;
 }
 
-ParkingBrakeResult ParkingBrakeHold(const Vehicle& v, double grade, double mu, std::optional<ParkingBrakeAxle> axle,
-                                    Explanation* explain) {
+ParkingBrakeResult ParkingBrakeHold(const Vehicle& v, double grade, double mu,
+                                    std::optional<ParkingBrakeAxle> axle, Explanation* explain) {
   CheckFriction(mu);
   ParkingBrakeResult r;
   r.axle = axle ? *axle : (v.brakes ? v.brakes->parking_brake : ParkingBrakeAxle::kRear);
@@ -72,22 +74,32 @@ ParkingBrakeResult ParkingBrakeHold(const Vehicle& v, double grade, double mu, s
   if (explain) {
     const double L = v.dimensions.wheelbase, h = v.mass.cg_height;
     const bool rear = r.axle == ParkingBrakeAxle::kRear;
-    explain->Add({"Static axle loads on the slope", "book Eqs. 1.13-1.14 (D = 0, parked)",
+    explain->Add({"Static axle loads on the slope",
+                  "book Eqs. 1.13-1.14 (D = 0, parked)",
                   "N_1 = m g (b cos(theta) - h sin(theta)) / L, N_2 = m g cos(theta) - N_1",
                   {{"m", v.mass.total, "kg"}, {"theta", grade * kDeg, "deg"}, {"h", h, "m"}, {"L", L, "m"}},
-                  {rear ? "N_2" : "N_1", braked, "N"}, ""});
-    explain->Add({"Force the parking brake holds", "book section 1.5.1", "F_pb = m g sin(theta)",
-                  {{"m", v.mass.total, "kg"}, {"theta", grade * kDeg, "deg"}}, {"F_pb", r.brake_force, "N"},
+                  {rear ? "N_2" : "N_1", braked, "N"},
+                  ""});
+    explain->Add({"Force the parking brake holds",
+                  "book section 1.5.1",
+                  "F_pb = m g sin(theta)",
+                  {{"m", v.mass.total, "kg"}, {"theta", grade * kDeg, "deg"}},
+                  {"F_pb", r.brake_force, "N"},
                   std::string("all of it at the ") + ParkingBrakeAxleName(r.axle) + " axle"});
-    explain->Add({"Friction demand at the braked axle", "book Eq. 1.10", "mu_pb = F_pb / N",
-                  {{"F_pb", r.brake_force, "N"}, {"N", braked, "N"}}, {"mu_pb", std::isfinite(r.friction_demand) ? r.friction_demand : 0.0, ""},
+    explain->Add({"Friction demand at the braked axle",
+                  "book Eq. 1.10",
+                  "mu_pb = F_pb / N",
+                  {{"F_pb", r.brake_force, "N"}, {"N", braked, "N"}},
+                  {"mu_pb", std::isfinite(r.friction_demand) ? r.friction_demand : 0.0, ""},
                   r.holds ? "held: mu_pb <= mu" : "not held at this mu"});
-    explain->Add({"Steepest slope held, facing uphill", "closed form of Eqs. 1.13-1.14",
+    explain->Add({"Steepest slope held, facing uphill",
+                  "closed form of Eqs. 1.13-1.14",
                   rear ? "tan(theta) = mu a / (L - mu h)" : "tan(theta) = mu b / (L + mu h)",
                   {{"mu", mu, ""}, {"L", L, "m"}, {"h", h, "m"}},
                   {"tan(theta)", std::tan(r.steepest.facing_uphill) * 100.0, "%"},
                   r.steepest.uphill_tip_limited ? "limited by tipping over the rear axle" : ""});
-    explain->Add({"Steepest slope held, facing downhill", "closed form of Eqs. 1.13-1.14",
+    explain->Add({"Steepest slope held, facing downhill",
+                  "closed form of Eqs. 1.13-1.14",
                   rear ? "tan(theta) = mu a / (L + mu h)" : "tan(theta) = mu b / (L - mu h)",
                   {{"mu", mu, ""}, {"L", L, "m"}, {"h", h, "m"}},
                   {"tan(theta)", std::tan(r.steepest.facing_downhill) * 100.0, "%"},

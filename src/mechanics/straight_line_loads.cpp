@@ -45,10 +45,11 @@ StraightLineLoads SolveStraightLineLoads(const Vehicle& v, const StraightLineCas
   // Unknowns x = [N_1, N_2, F]; one row per equation of motion (see the header).
   Eigen::Matrix3d A;
   Eigen::Vector3d rhs;
-  A << -c_r, -c_r, 1.0,                 // sum F_x = m a
-      1.0, 1.0, 0.0,                    // sum F_z = 0
-      a - c_r * h, -b - c_r * h, h;     // sum M_G = 0
-  rhs << m * c.acceleration + out.drag + out.gradient, m * g * std::cos(theta) - out.lift_front - out.lift_rear,
+  A << -c_r, -c_r, 1.0,              // sum F_x = m a
+      1.0, 1.0, 0.0,                 // sum F_z = 0
+      a - c_r * h, -b - c_r * h, h;  // sum M_G = 0
+  rhs << m * c.acceleration + out.drag + out.gradient,
+      m * g * std::cos(theta) - out.lift_front - out.lift_rear,
       -out.drag * (h_a - h) - out.lift_front * a + out.lift_rear * b;
   const Eigen::Vector3d x = A.partialPivLu().solve(rhs);
 
@@ -68,26 +69,44 @@ StraightLineLoads SolveStraightLineLoads(const Vehicle& v, const StraightLineCas
   out.rear_lifts = out.rear < 0.0;
 
   if (explain) {
-    explain->Add({"Forces that do not depend on the axle loads", "book Eqs. 1.3, 1.4",
+    explain->Add({"Forces that do not depend on the axle loads",
+                  "book Eqs. 1.3, 1.4",
                   "GR = m g sin(theta), D = 1/2 rho C_D A (v + v_w)^2, L_f,r = 1/2 rho C_Lf,r A (v + v_w)^2",
-                  {{"m", m, "kg"}, {"theta", theta * kDeg, "deg"}, {"v + v_w", air * 3.6, "km/h"},
-                   {"D", out.drag, "N"}, {"L_f", out.lift_front, "N"}, {"L_r", out.lift_rear, "N"}},
-                  {"GR", out.gradient, "N"}, ""});
-    explain->Add({"Newton's second law along the road", "book Eq. 1.18 on a grade",
+                  {{"m", m, "kg"},
+                   {"theta", theta * kDeg, "deg"},
+                   {"v + v_w", air * 3.6, "km/h"},
+                   {"D", out.drag, "N"},
+                   {"L_f", out.lift_front, "N"},
+                   {"L_r", out.lift_rear, "N"}},
+                  {"GR", out.gradient, "N"},
+                  ""});
+    explain->Add({"Newton's second law along the road",
+                  "book Eq. 1.18 on a grade",
                   "F - C_R (N_1 + N_2) - D - m g sin(theta) = m a",
-                  {{"C_R", c_r, ""}, {"a", c.acceleration, "m/s^2"}}, {"F", out.ground_force, "N"},
+                  {{"C_R", c_r, ""}, {"a", c.acceleration, "m/s^2"}},
+                  {"F", out.ground_force, "N"},
                   c.rolling ? "" : "parked: no rolling resistance"});
-    explain->Add({"Equilibrium normal to the road", "book Eq. 1.19", "N_1 + N_2 = m g cos(theta) - L_f - L_r",
-                  {{"m g cos(theta)", m * g * std::cos(theta), "N"}}, {"N_1 + N_2", out.front + out.rear, "N"}, ""});
-    explain->Add({"Moments about the centre of gravity (no pitch acceleration)", "book Eqs. 1.17, 1.20",
+    explain->Add({"Equilibrium normal to the road",
+                  "book Eq. 1.19",
+                  "N_1 + N_2 = m g cos(theta) - L_f - L_r",
+                  {{"m g cos(theta)", m * g * std::cos(theta), "N"}},
+                  {"N_1 + N_2", out.front + out.rear, "N"},
+                  ""});
+    explain->Add({"Moments about the centre of gravity (no pitch acceleration)",
+                  "book Eqs. 1.17, 1.20",
                   "N_1 a - N_2 b + (F - R_1 - R_2) h + D (h_a - h) + L_f a - L_r b = 0",
                   {{"a", a, "m"}, {"b", b, "m"}, {"h", h, "m"}, {"h_a", h_a, "m"}, {"N_2", out.rear, "N"}},
-                  {"N_1", out.front, "N"}, "the three equations are solved together (book Eqs. 1.22-1.24)"});
-    explain->Add({"Load transfer to the rear axle", "book Eq. 1.23",
+                  {"N_1", out.front, "N"},
+                  "the three equations are solved together (book Eqs. 1.22-1.24)"});
+    explain->Add({"Load transfer to the rear axle",
+                  "book Eq. 1.23",
                   "dN = m a h / L + m g [b (1 - cos(theta)) + h sin(theta)] / L + D h_a / L + L_f",
-                  {{"m a h / L", out.transfer_acceleration, "N"}, {"grade", out.transfer_grade, "N"},
-                   {"D h_a / L", out.transfer_drag, "N"}, {"L_f", out.transfer_lift, "N"}},
-                  {"dN", out.transfer, "N"}, "relative to the level static load m g b / L"});
+                  {{"m a h / L", out.transfer_acceleration, "N"},
+                   {"grade", out.transfer_grade, "N"},
+                   {"D h_a / L", out.transfer_drag, "N"},
+                   {"L_f", out.transfer_lift, "N"}},
+                  {"dN", out.transfer, "N"},
+                  "relative to the level static load m g b / L"});
   }
   return out;
 }

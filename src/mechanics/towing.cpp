@@ -1,6 +1,7 @@
 #include "chassis/mechanics/towing.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "chassis/core/constants.hpp"
 #include "chassis/core/parameter_check.hpp"
@@ -30,7 +31,8 @@ double StaticNoseWeight(const Trailer& t) {
   return t.mass * (t.axle_behind_hitch - t.cg_behind_hitch) / t.axle_behind_hitch;
 }
 
-TowingLoads SolveTowingLoads(const Vehicle& car, const Trailer& t, const TowingCase& c, Explanation* explain) {
+TowingLoads SolveTowingLoads(const Vehicle& car, const Trailer& t, const TowingCase& c,
+                             Explanation* explain) {
   CheckCase(c);
   const double g = kStandardGravity, theta = c.road.grade;
   const double cos_t = std::cos(theta), sin_t = std::sin(theta);
@@ -42,8 +44,8 @@ TowingLoads SolveTowingLoads(const Vehicle& car, const Trailer& t, const TowingC
   // --- The trailer: T = alpha - beta N_h from its force balance, then its moments about the axle contact.
   out.trailer_drag = AerodynamicDrag(rho, t.drag_coefficient, t.frontal_area, air);
   const double c_t = c.rolling ? (c.speed == 0.0 ? t.starting_resistance : t.rolling_resistance) : 0.0;
-  const double weight_t = t.mass * g * cos_t;                       // m_t g cos(theta)
-  const double along_t = t.mass * (c.acceleration + g * sin_t);     // m_t (a + g sin(theta))
+  const double weight_t = t.mass * g * cos_t;                      // m_t g cos(theta)
+  const double along_t = t.mass * (c.acceleration + g * sin_t);    // m_t (a + g sin(theta))
   const double t_a = along_t + out.trailer_drag + c_t * weight_t;  // T for N_h = 0 without a brake
   const double q = (t.axle_behind_hitch - t.cg_behind_hitch) * weight_t - t.cg_height * along_t -
                    t.centre_of_pressure_height * out.trailer_drag;
@@ -81,14 +83,15 @@ TowingLoads SolveTowingLoads(const Vehicle& car, const Trailer& t, const TowingC
   const double lift_f = AerodynamicLift(rho, aero.lift_coefficient_front, aero.frontal_area, air);
   const double lift_r = AerodynamicLift(rho, aero.lift_coefficient_rear, aero.frontal_area, air);
   const double e = t.hitch_behind_rear_axle;
-  out.front = (m * g * cos_t * b - (m * g * sin_t + m * c.acceleration) * h - out.car_drag * aero.centre_of_pressure_height -
-               out.hitch_load * e - out.drawbar_pull * h_h) /
+  out.front = (m * g * cos_t * b - (m * g * sin_t + m * c.acceleration) * h -
+               out.car_drag * aero.centre_of_pressure_height - out.hitch_load * e - out.drawbar_pull * h_h) /
                   L -
               lift_f;
   out.rear = m * g * cos_t - lift_f - lift_r + out.hitch_load - out.front;
-  const double c_r = c.rolling ? (c.speed == 0.0 ? car.tyres.starting_resistance : car.tyres.rolling_resistance) +
-                                     CorneringResistanceIncrease(car.tyres.friction, c.road.cornering_steer_angle)
-                               : 0.0;
+  const double c_r = c.rolling
+                         ? (c.speed == 0.0 ? car.tyres.starting_resistance : car.tyres.rolling_resistance) +
+                               CorneringResistanceIncrease(car.tyres.friction, c.road.cornering_steer_angle)
+                         : 0.0;
   out.car_rolling = c_r * (out.front + out.rear);
   out.ground_force = ContactPatchMass(car) * c.acceleration + m * g * sin_t + out.car_drag + out.car_rolling +
                      out.drawbar_pull;
@@ -96,45 +99,117 @@ TowingLoads SolveTowingLoads(const Vehicle& car, const Trailer& t, const TowingC
   out.transfer = out.car_static_front - out.front;
 
   if (explain) {
-    explain->Add({"Static nose weight on the level", "book section 1.5.4, Fig. 1.22",
+    explain->Add({"Static nose weight on the level",
+                  "book section 1.5.4, Fig. 1.22",
                   "N_h0 = m_t g (l_t - x_g) / l_t",
                   {{"m_t", t.mass, "kg"}, {"l_t", l_t, "m"}, {"x_g", t.cg_behind_hitch, "m"}},
-                  {"N_h0", StaticNoseWeight(t), "kg"}, ""});
-    explain->Add({"Trailer: hitch load from moments about its axle contact", "book section 1.5.4",
+                  {"N_h0", StaticNoseWeight(t), "kg"},
+                  ""});
+    explain->Add({"Trailer: hitch load from moments about its axle contact",
+                  "book section 1.5.4",
                   "N_h l_t - T h_h = m_t g cos(theta) (l_t - x_g) - m_t (g sin(theta) + a) h_t - D_t c_t",
-                  {{"theta", theta * kDeg, "deg"}, {"a", c.acceleration, "m/s^2"}, {"h_t", t.cg_height, "m"},
-                   {"h_h", h_h, "m"}, {"D_t", out.trailer_drag, "N"}, {"c_t", t.centre_of_pressure_height, "m"},
+                  {{"theta", theta * kDeg, "deg"},
+                   {"a", c.acceleration, "m/s^2"},
+                   {"h_t", t.cg_height, "m"},
+                   {"h_h", h_h, "m"},
+                   {"D_t", out.trailer_drag, "N"},
+                   {"c_t", t.centre_of_pressure_height, "m"},
                    {"T", out.drawbar_pull, "N"}},
-                  {"N_h", out.hitch_load, "N"}, ""});
-    explain->Add({"Trailer: drawbar pull from its force balance", "book section 1.5.4",
+                  {"N_h", out.hitch_load, "N"},
+                  ""});
+    explain->Add({"Trailer: drawbar pull from its force balance",
+                  "book section 1.5.4",
                   "T = m_t (a + g sin(theta)) + D_t + C_Rt N_3 + B_t",
-                  {{"m_t", t.mass, "kg"}, {"C_Rt", c_t, ""}, {"N_3", out.trailer_axle, "N"},
+                  {{"m_t", t.mass, "kg"},
+                   {"C_Rt", c_t, ""},
+                   {"N_3", out.trailer_axle, "N"},
                    {"B_t", out.trailer_brake_force, "N"}},
-                  {"T", out.drawbar_pull, "N"}, "trailer brake: " + out.trailer_brake});
-    explain->Add({"Car: front axle load with the coupling loads", "book Eq. 1.31 with the coupling (Fig. 1.22)",
+                  {"T", out.drawbar_pull, "N"},
+                  "trailer brake: " + out.trailer_brake});
+    explain->Add({"Car: front axle load with the coupling loads",
+                  "book Eq. 1.31 with the coupling (Fig. 1.22)",
                   "N_1 = [m g cos(theta) b - (m g sin(theta) + m a) h - D h_a - N_h e - T h_h] / L - L_f",
-                  {{"m", m, "kg"}, {"b", b, "m"}, {"h", h, "m"}, {"e", e, "m"}, {"N_h", out.hitch_load, "N"},
-                   {"T", out.drawbar_pull, "N"}, {"L", L, "m"}},
-                  {"N_1", out.front, "N"}, ""});
-    explain->Add({"Car: rear axle load", "book Eq. 1.19 with the coupling", "N_2 = m g cos(theta) - L_f - L_r + N_h - N_1",
-                  {{"m g cos(theta)", m * g * cos_t, "N"}, {"N_h", out.hitch_load, "N"}, {"N_1", out.front, "N"}},
-                  {"N_2", out.rear, "N"}, ""});
-    explain->Add({"Car: tyre force needed", "book Eq. 1.18 with the drawbar pull",
+                  {{"m", m, "kg"},
+                   {"b", b, "m"},
+                   {"h", h, "m"},
+                   {"e", e, "m"},
+                   {"N_h", out.hitch_load, "N"},
+                   {"T", out.drawbar_pull, "N"},
+                   {"L", L, "m"}},
+                  {"N_1", out.front, "N"},
+                  ""});
+    explain->Add(
+        {"Car: rear axle load",
+         "book Eq. 1.19 with the coupling",
+         "N_2 = m g cos(theta) - L_f - L_r + N_h - N_1",
+         {{"m g cos(theta)", m * g * cos_t, "N"}, {"N_h", out.hitch_load, "N"}, {"N_1", out.front, "N"}},
+         {"N_2", out.rear, "N"},
+         ""});
+    explain->Add({"Car: tyre force needed",
+                  "book Eq. 1.18 with the drawbar pull",
                   "F = m_c a + m g sin(theta) + D + C_R (N_1 + N_2) + T",
-                  {{"m_c", ContactPatchMass(car), "kg"}, {"D", out.car_drag, "N"}, {"C_R", c_r, ""},
+                  {{"m_c", ContactPatchMass(car), "kg"},
+                   {"D", out.car_drag, "N"},
+                   {"C_R", c_r, ""},
                    {"T", out.drawbar_pull, "N"}},
-                  {"F", out.ground_force, "N"}, ""});
+                  {"F", out.ground_force, "N"},
+                  ""});
   }
   return out;
 }
 
-TowingCheck CheckTowing(const Vehicle& car, const Trailer& t, const TowingLoads& loads, const TowingGuidelines& g) {
+ParkingBrakeResult TowingParkingBrakeHold(const Vehicle& car, const Trailer& t, double grade, double mu,
+                                          std::optional<ParkingBrakeAxle> axle) {
+  ParameterChecker k;
+  k.InRange("friction", mu, Range::Positive(2.0), Dimension::kDimensionless, "");
+  k.ThrowIfAny();
+  ParkingBrakeResult r;
+  r.axle = axle ? *axle : (car.brakes ? car.brakes->parking_brake : ParkingBrakeAxle::kRear);
+  const bool rear = r.axle == ParkingBrakeAxle::kRear;
+  auto parked = [&](double theta) {
+    TowingCase c;
+    c.rolling = false;
+    c.road.grade = theta;
+    return SolveTowingLoads(car, t, c);
+  };
+  // Slack of the brake at a slope: mu N_braked - |F|, negative once it slips or an axle lifts.
+  auto slack = [&](double theta) {
+    const TowingLoads l = parked(theta);
+    if (l.front < 0.0 || l.rear < 0.0) return -1.0;
+    return mu * (rear ? l.rear : l.front) - std::abs(l.ground_force);
+  };
+  auto steepest = [&](double direction) {
+    const double top = 89.0 * kPi / 180.0;
+    if (slack(direction * top) >= 0.0) return top;
+    double lo = 0.0, hi = top;
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (slack(direction * mid) >= 0.0 ? lo : hi) = mid;
+    }
+    return lo;
+  };
+  const TowingLoads l = parked(grade);
+  r.grade = grade;
+  r.front_load = l.front;
+  r.rear_load = l.rear;
+  r.brake_force = std::abs(l.ground_force);
+  const double braked = rear ? l.rear : l.front;
+  r.friction_demand = braked > 0.0 ? r.brake_force / braked : std::numeric_limits<double>::infinity();
+  r.holds = r.friction_demand <= mu && l.front >= 0.0 && l.rear >= 0.0;
+  r.steepest.facing_uphill = steepest(1.0);
+  r.steepest.facing_downhill = steepest(-1.0);
+  return r;
+}
+
+TowingCheck CheckTowing(const Vehicle& car, const Trailer& t, const TowingLoads& loads,
+                        const TowingGuidelines& g) {
   TowingCheck r;
   r.nose_weight_kg = StaticNoseWeight(t);
   const std::string nose = FormatQuantity(r.nose_weight_kg, Dimension::kMass, "kg", 4);
   if (r.nose_weight_kg < 0.0)
-    r.warnings.push_back("the static nose weight is negative (" + nose +
-                         "): the trailer's CG is behind its axle and it lifts the coupling; it will be unstable");
+    r.warnings.push_back(
+        "the static nose weight is negative (" + nose +
+        "): the trailer's CG is behind its axle and it lifts the coupling; it will be unstable");
   if (t.nose_weight_min && r.nose_weight_kg < *t.nose_weight_min)
     r.warnings.push_back("static nose weight " + nose + " is below hitch.nose_weight_min = " +
                          FormatQuantity(*t.nose_weight_min, Dimension::kMass, "kg") +
@@ -153,8 +228,9 @@ TowingCheck CheckTowing(const Vehicle& car, const Trailer& t, const TowingLoads&
   r.front_axle_share = loads.front / (car.mass.total * kStandardGravity);
   if (r.front_axle_share < g.min_front_axle_share)
     r.warnings.push_back("the car's front axle carries only " + Percent(r.front_axle_share) +
-                         " of the car's weight (N_1 = " + text::FormatNumber(loads.front, 5) + " N), below the " +
-                         Percent(g.min_front_axle_share) + " a steered axle should keep: steering and braking suffer");
+                         " of the car's weight (N_1 = " + text::FormatNumber(loads.front, 5) +
+                         " N), below the " + Percent(g.min_front_axle_share) +
+                         " a steered axle should keep: steering and braking suffer");
   return r;
 }
 

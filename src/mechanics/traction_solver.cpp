@@ -13,7 +13,7 @@ namespace chassis::mechanics::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMaxAcceleration = 100.0;        // m/s^2: beyond any tyre, the search range
+constexpr double kMaxAcceleration = 30.0;         // m/s^2: beyond any tyre, the search range (the case limit)
 constexpr double kMaxGrade = 89.9 * kPi / 180.0;  // rad
 
 // One limit of the traction problem: slack(state) >= 0 while it holds, falling as a (or the grade) rises.
@@ -25,11 +25,16 @@ struct Constraint {
 std::vector<Constraint> Constraints(const DriveDistribution& d, double mu) {
   std::vector<Constraint> out;
   if (d.ideal) {
-    out.push_back({"both", [mu](const DriveState& s) { return mu * (s.front_load + s.rear_load) - s.drive_force; }});
+    out.push_back(
+        {"both", [mu](const DriveState& s) { return mu * (s.front_load + s.rear_load) - s.drive_force; }});
   } else {
     const double sf = d.front_share, sr = 1.0 - d.front_share;
-    if (sf > 0.0) out.push_back({"front", [mu, sf](const DriveState& s) { return mu * s.front_load - sf * s.drive_force; }});
-    if (sr > 0.0) out.push_back({"rear", [mu, sr](const DriveState& s) { return mu * s.rear_load - sr * s.drive_force; }});
+    if (sf > 0.0)
+      out.push_back(
+          {"front", [mu, sf](const DriveState& s) { return mu * s.front_load - sf * s.drive_force; }});
+    if (sr > 0.0)
+      out.push_back(
+          {"rear", [mu, sr](const DriveState& s) { return mu * s.rear_load - sr * s.drive_force; }});
   }
   out.push_back({"front lift", [](const DriveState& s) { return s.front_load; }});
   return out;
@@ -44,9 +49,9 @@ double Bisect(const std::function<double(double)>& h, double lo, double hi) {
   return lo;
 }
 
-// Largest a with h(a) >= 0 for a function falling in a, linear for a car: the closed-form root of the line through
-// a = 0 and a = 1, checked, and refined by bisection where the model is only piecewise linear. +inf when h does
-// not fall (the limit is never reached).
+// Largest a with h(a) >= 0 for a function falling in a, linear for a car: the closed-form root of the line
+// through a = 0 and a = 1, checked, and refined by bisection where the model is only piecewise linear. +inf
+// when h does not fall (the limit is never reached).
 double AccelerationRoot(const std::function<double(double)>& h) {
   const double h0 = h(0.0), h1 = h(1.0);
   const double slope = h1 - h0;
@@ -93,7 +98,8 @@ void CheckFriction(double mu) {
 
 void CheckDistribution(const DriveDistribution& d) {
   ParameterChecker c;
-  c.InRange("drive front share", d.front_share, Range::Closed(0.0, 1.0), units::Dimension::kDimensionless, "");
+  c.InRange("drive front share", d.front_share, Range::Closed(0.0, 1.0), units::Dimension::kDimensionless,
+            "");
   c.ThrowIfAny();
 }
 
@@ -131,7 +137,8 @@ TractionCapability SolveMaxAcceleration(const DriveModel& model, const DriveDist
       best.limited_by = c.name;
     }
   }
-  if (!std::isfinite(best.max_acceleration)) best.max_acceleration = kMaxAcceleration;  // nothing limits in range
+  if (!std::isfinite(best.max_acceleration))
+    best.max_acceleration = kMaxAcceleration;  // nothing limits in range
   best.demand = DemandOf(model(best.max_acceleration, grade), d);
   return best;
 }

@@ -19,4 +19,8 @@ endif()
 if(NOT last_output MATCHES "top_speed_kmh=")
   message(FATAL_ERROR "unexpected consumer output: ${last_output}")
 endif()
+# 100 m at 0.05 m: 2000 intervals, 2001 samples (the FFTW synthesis ran).
+if(NOT last_output MATCHES "road_samples=2001")
+  message(FATAL_ERROR "unexpected consumer output: ${last_output}")
+endif()
 message(STATUS "consumer output: ${last_output}")

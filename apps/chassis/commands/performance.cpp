@@ -8,6 +8,7 @@
 #include "chassis/mechanics/performance.hpp"
 #include "command_registry.hpp"
 #include "common.hpp"
+#include "towing_option.hpp"
 
 namespace chassis::cli {
 namespace {
@@ -167,6 +168,7 @@ void Register(CLI::App& app) {
     std::string steer = "0 deg";
     std::string coast_from = "100 km/h";
     bool no_traction_limit = false;
+    std::string trailer;  // --trailer FILE (towing_option.hpp)
   };
   auto args = std::make_shared<Args>();
   AddCommonOptions(c, args->common);
@@ -179,8 +181,12 @@ void Register(CLI::App& app) {
   c->add_option("--coast-from", args->coast_from, "Speed the coast-down starts from")->capture_default_str();
   c->add_flag("--no-traction-limit", args->no_traction_limit,
               "Do not limit the drive force by tyre adhesion (engine-limited figures)");
+  c->add_option("--trailer", args->trailer, "Trailer or caravan file (TOML): the performance of the combination");
   c->callback([args] {
     const auto file = LoadVehicle(args->common);
+    const auto trailer = LoadTrailerOption(args->trailer);
+    const auto towing = TowingForPerformance(file.vehicle, trailer);
+    const mechanics::Vehicle& vehicle = towing ? towing->vehicle : file.vehicle;
     mechanics::PerformanceOptions o;
     o.road.grade = ParseGradeOption("--grade", args->grade);
     o.road.headwind = ParseOption("--wind", args->wind, units::Dimension::kSpeed);
@@ -188,7 +194,9 @@ void Register(CLI::App& app) {
     o.coast_down_speed = ParseOption("--coast-from", args->coast_from, units::Dimension::kSpeed);
     o.traction_limited = !args->no_traction_limit;
     o.explain = args->common.explain;
-    Emit(BuildReport(file.vehicle, o, mechanics::AnalysePerformance(file.vehicle, o)), args->common);
+    Report report = BuildReport(vehicle, o, mechanics::AnalysePerformance(vehicle, o));
+    if (towing) AddTowingPerformance(report, file.vehicle, *trailer, *towing);
+    Emit(report, args->common);
   });
 }
 

@@ -31,6 +31,7 @@ enum class Dimension {
   kFrequency,         ///< Hz (cycles per second, for vibration)
   kAngularStiffness,  ///< N m/rad
   kCorneringStiffness,  ///< N/rad
+  kVoltage,           ///< V (electric supply voltage, e.g. of an EPAS motor)
 };
 
 /// Name of a dimension for messages, e.g. "mass".

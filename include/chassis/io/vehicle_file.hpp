@@ -3,11 +3,14 @@
 /// Reading a vehicle file (TOML, values with units; docs/vehicle-file.md) into the library's parameter structs.
 /// Every error names the file and line (or the --set override), the key path, the value and what is allowed.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "chassis/mechanics/vehicle.hpp"
+#include "chassis/steering/steering_parameters.hpp"
+#include "chassis/suspension/suspension_parameters.hpp"
 
 namespace chassis::io {
 
@@ -15,6 +18,8 @@ namespace chassis::io {
 struct VehicleFile {
   std::string source;            ///< file name as given, for messages
   mechanics::Vehicle vehicle;    ///< [mass], [inertia], [dimensions], [aero], [tyres], [powertrain]
+  std::optional<steering::SteeringParameters> steering;  ///< [steering], when present
+  std::optional<suspension::SuspensionParameters> suspension;  ///< [suspension.front], [suspension.rear]
 };
 
 /// Reads and validates a vehicle file.

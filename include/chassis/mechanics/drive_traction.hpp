@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// Traction limits of rear-, front- and four-wheel drive (book section 1.5.3): the friction the driven axle(s)
-/// must find to accelerate at a on a grade, the greatest acceleration before wheelspin, and the steepest grade
-/// the vehicle can start on, at a friction coefficient mu. The same functions for a car towing a trailer are in
-/// towing_traction.hpp.
+/// Traction limits of rear-, front- and four-wheel drive (book section 1.5.3): the friction the driven
+/// axle(s) must find to accelerate at a on a grade, the greatest acceleration before wheelspin, and the
+/// steepest grade the vehicle can start on, at a friction coefficient mu. The same functions for a car towing
+/// a trailer are in towing_traction.hpp.
 ///
 /// Model: the tyres' total longitudinal force is F = m_c a + TR (m_c = ContactPatchMass, TR of book Eq. 1.7),
 /// the axle loads are those of DynamicAxleLoads (book Eqs. 1.29, 1.31 with the grade), and the driven axles
@@ -52,19 +52,20 @@ struct FrictionDemand {
 /// @param acceleration  a in m/s^2, |a| <= 30
 /// @param speed         m/s, >= 0 (drag and lift; at 0 the starting resistance applies)
 /// @throws chassis::InputError when a parameter is out of range
-FrictionDemand DriveFrictionDemand(const Vehicle& v, const DriveDistribution& d, double acceleration, double speed,
-                                   const RoadConditions& road = {});
+FrictionDemand DriveFrictionDemand(const Vehicle& v, const DriveDistribution& d, double acceleration,
+                                   double speed, const RoadConditions& road = {});
 
 /// The traction limit of one distribution.
 struct TractionCapability {
-  double max_acceleration = 0.0;  ///< m/s^2 before wheelspin or front lift; negative: the grade cannot be held
-  std::string limited_by;         ///< "front" or "rear" axle slip, "both" (ideal 4WD), or "front lift" (wheelie)
-  FrictionDemand demand;          ///< at the limit
+  double max_acceleration =
+      0.0;                 ///< m/s^2 before wheelspin or front lift; negative: the grade cannot be held
+  std::string limited_by;  ///< "front" or "rear" axle slip, "both" (ideal 4WD), or "front lift" (wheelie)
+  FrictionDemand demand;   ///< at the limit
 };
 
-/// Greatest acceleration before the driven tyres slip: the largest a with every driven axle's demand <= mu, and
-/// the front axle not lifting (N_1 >= 0). Each axle's limit s_i F(a) = mu N_i(a) is linear in a and solved in
-/// closed form; it agrees with DriveTractionLimit (a test checks it).
+/// Greatest acceleration before the driven tyres slip: the largest a with every driven axle's demand <= mu,
+/// and the front axle not lifting (N_1 >= 0). Each axle's limit s_i F(a) = mu N_i(a) is linear in a and
+/// solved in closed form; it agrees with DriveTractionLimit (a test checks it).
 /// @param friction  mu in (0, 2]
 /// @throws chassis::InputError when a parameter is out of range
 TractionCapability MaxTractionAcceleration(const Vehicle& v, const DriveDistribution& d, double friction,

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
 /// The forces on a vehicle in straight-line motion solved the Newtonian way (book sections 1.5.1-1.5.2, Eqs.
-/// 1.13-1.24): the axle loads N_1, N_2 and the longitudinal tyre force F as the unknowns of the three equations of
-/// motion of a rigid body, on a grade, with aerodynamic drag at the centre-of-pressure height, aerodynamic lift
-/// at each axle and rolling resistance at each axle. The d'Alembert form of the same problem is in
-/// dalembert_loads.hpp; the tests check that both give one answer.
+/// 1.13-1.24): the axle loads N_1, N_2 and the longitudinal tyre force F as the unknowns of the three
+/// equations of motion of a rigid body, on a grade, with aerodynamic drag at the centre-of-pressure height,
+/// aerodynamic lift at each axle and rolling resistance at each axle. The d'Alembert form of the same problem
+/// is in dalembert_loads.hpp; the tests check that both give one answer.
 
 #include "chassis/core/explain.hpp"
 #include "chassis/mechanics/resistance.hpp"
@@ -17,8 +17,8 @@ struct StraightLineCase {
   double acceleration = 0.0;  ///< a in m/s^2 along the road, positive forwards (braking negative), |a| <= 30
   double speed = 0.0;         ///< road speed v in m/s, [0, 150], for drag and lift
   RoadConditions road;        ///< grade theta in rad (positive uphill) and headwind in m/s
-  /// Rolling resistance acts (true) or the vehicle is parked (false: with a = 0 and v = 0 there is neither drag
-  /// nor rolling resistance, book section 1.5.1). At v = 0 the starting resistance coefficient applies.
+  /// Rolling resistance acts (true) or the vehicle is parked (false: with a = 0 and v = 0 there is neither
+  /// drag nor rolling resistance, book section 1.5.1). At v = 0 the starting resistance coefficient applies.
   bool rolling = true;
 };
 
@@ -51,15 +51,16 @@ struct StraightLineLoads {
 ///   sum F_x = m a:  F - R_1 - R_2 - D - m g sin(theta) = m a              (book Eq. 1.18 with the grade)
 ///   sum F_z = 0:    N_1 + N_2 + L_f + L_r - m g cos(theta) = 0             (Eq. 1.19)
 ///   sum M_G = 0:    N_1 a - N_2 b + (F - R_1 - R_2) h + D (h_a - h) + L_f a - L_r b = 0   (Eq. 1.20)
-/// with R_i = C_R N_i (C_R + dC_R in a turn, the starting value at v = 0, none when parked). The 3 x 3 system is
-/// solved by LU decomposition. With a = 0 it is the slope case of Eqs. 1.13-1.14; on the level it reduces to
-/// Eqs. 1.22-1.24. Loads may come out negative (an axle lifts); the flags say so.
+/// with R_i = C_R N_i (C_R + dC_R in a turn, the starting value at v = 0, none when parked). The 3 x 3 system
+/// is solved by LU decomposition. With a = 0 it is the slope case of Eqs. 1.13-1.14; on the level it reduces
+/// to Eqs. 1.22-1.24. Loads may come out negative (an axle lifts); the flags say so.
 /// @param v  a validated vehicle
 /// @throws chassis::InputError when the case is out of range (speed < 0, |a| > 30 m/s^2, |theta| >= 90 deg)
 StraightLineLoads SolveStraightLineLoads(const Vehicle& v, const StraightLineCase& c,
                                          Explanation* explain = nullptr);
 
-/// Static axle loads on a slope (book Eqs. 1.13-1.14 with no drag): parked (no rolling resistance) with a = 0.
+/// Static axle loads on a slope (book Eqs. 1.13-1.14 with no drag): parked (no rolling resistance) with a =
+/// 0.
 /// @param grade  theta in rad, positive with the front uphill, |theta| < pi/2
 StraightLineLoads StaticLoadsOnSlope(const Vehicle& v, double grade, Explanation* explain = nullptr);
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The size and service description moulded on a tyre's sidewall ("215/65 R15 95H", book Sect. 1.4.2), parsed
-/// into numbers, with the geometry that follows from them: sidewall height, unladen diameter, circumference,
-/// revolutions per km, and estimates of the loaded and effective rolling radii.
+/// into numbers, with the geometry that follows from them: sidewall height, unladen diameter, circumference and
+/// revolutions per km. The loaded and effective rolling radius estimates are in tyre_radius.hpp.
 ///
 /// The designation's own numbers keep their native units (section width in mm, aspect ratio in %, rim
 /// diameter in inches, speed in km/h) because that is how they are written and looked up; derived lengths are
@@ -12,8 +12,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "chassis/core/explain.hpp"
 
 namespace chassis::tyre {
 
@@ -99,49 +97,5 @@ double LoadIndexToKg(int load_index);
 /// @param load_kg  load per tyre in kg, > 0, at most 136000 (index 279)
 /// @throws chassis::InputError when the load is not positive or above the table
 int MinimumLoadIndex(double load_kg);
-
-/// Default vertical deflection of a loaded tyre as a fraction of its sidewall height, used when no measured
-/// loaded radius is known. An engineering rule of thumb, not a book value: a car radial at its design load
-/// deflects by roughly 15-25 % of its section height; 0.20 is the middle of that range.
-inline constexpr double kDefaultDeflectionRatio = 0.20;
-
-/// Static loaded radius estimated from the designation: R_l = D/2 - k H, where k is the vertical deflection
-/// as a fraction of the sidewall height H. A measured value (or R_0 - F_z / k_z with the vertical stiffness)
-/// is better.
-/// @param deflection_ratio  k, dimensionless, in [0, 0.5]
-/// @return loaded radius in m
-/// @throws chassis::InputError when deflection_ratio is outside [0, 0.5] or not finite
-double StaticLoadedRadius(const TyreDesignation& t, double deflection_ratio = kDefaultDeflectionRatio);
-
-/// Effective rolling radius from the unladen radius R_0 and a loaded radius R_l: R_e = R_0 - (R_0 - R_l) / 3.
-/// Source: the contact-patch geometry of a tyre rolling without slip, as derived in Jazar, Vehicle Dynamics:
-/// Theory and Application (Springer), tyre chapter, "effective radius": the tread crosses the patch
-/// half-length a = R_0 sin(theta) while the wheel turns theta, so R_e = R_0 sin(theta)/theta; with cos(theta)
-/// = R_l/R_0, to second order in theta, R_e = R_0 - (R_0 - R_l)/3 (docs/background/tyres.md). It lies between
-/// the loaded and the unladen radius, as the book's note (1) in Sect. 1.4.2 says.
-/// @param unladen_radius_m  R_0 in m, > 0
-/// @param loaded_radius_m   R_l in m, in (0, R_0]
-/// @return R_e in m
-/// @throws chassis::InputError when the radii are not positive and finite or R_l > R_0
-double RollingRadiusFromLoadedRadius(double unladen_radius_m, double loaded_radius_m);
-
-/// Effective rolling radius estimated from the designation: R_0' = (D/2)(1 + g), R_l = R_0' - k H,
-/// R_e = R_0' - (R_0' - R_l)/3 = R_0' - k H / 3.
-/// @param deflection_ratio  k as in StaticLoadedRadius, in [0, 0.5]
-/// @param growth_fraction   g, growth of the free radius at speed, dimensionless, in [0, 0.1]; default 0 (no
-///                          growth). The book (Sect. 1.4.2, note 2) says the heavy tread can make the tyre
-///                          grow at high speed so that the vehicle travels faster than predicted, "typically
-///                          circa 6 %"; pass a value only when the speed of interest justifies it.
-/// @return R_e in m
-/// @throws chassis::InputError when a parameter is outside its range
-double EffectiveRollingRadius(const TyreDesignation& t, double deflection_ratio = kDefaultDeflectionRatio,
-                              double growth_fraction = 0.0);
-
-/// The worked calculation for a designation: sidewall height, unladen diameter (book Sect. 1.4.2),
-/// circumference, revolutions per km, load capacity, speed rating, and the loaded and rolling radius
-/// estimates with `deflection_ratio`.
-/// @throws chassis::InputError when deflection_ratio is outside [0, 0.5]
-Explanation ExplainTyreDesignation(const TyreDesignation& t,
-                                   double deflection_ratio = kDefaultDeflectionRatio);
 
 }  // namespace chassis::tyre

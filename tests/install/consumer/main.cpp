@@ -2,6 +2,7 @@
 #include <chassis/io/vehicle_file.hpp>
 #include <chassis/mechanics/performance.hpp>
 #include <chassis/mechanics/resistance.hpp>
+#include <chassis/ride/road_synthesis.hpp>
 #include <cstdio>
 
 int main() {
@@ -35,5 +36,9 @@ efficiency = 0.9
   options.simulate_run = false;
   const auto result = chassis::mechanics::AnalysePerformance(file.vehicle, options);
   std::printf("drag_N=%.3f top_speed_kmh=%.1f\n", drag, result.top_speed.speed * 3.6);
+  // A ride call links FFTW through the exported target (a private dependency of the static library).
+  chassis::ride::SynthesisOptions road;
+  road.length = 100.0;
+  std::printf("road_samples=%zu\n", chassis::ride::GenerateProfile(chassis::ride::IsoRoadSpectrum(chassis::ride::RoadClass::kC), road).heights.size());
   return 0;
 }
