@@ -18,11 +18,13 @@ void Check(double mu, double bank, std::optional<double> radius, const LateralLo
   if (radius) c.InRange("radius", *radius, Range::Positive(1e5), Dimension::kLength, "m");
   c.InRange("lateral transfer front share", model.front_share, Range::Closed(0.0, 1.0),
             Dimension::kDimensionless, "");
+  c.InRange("lateral transfer moment factor", model.moment_factor, Range::Closed(1.0, 3.0),
+            Dimension::kDimensionless, "");
   c.ThrowIfAny();
 }
 
 // a_y / g at which an axle's inner wheel lifts on the level: its half load m g (static share) / 2 equals the
-// moment share F_y h s_i over its track, F_y = m a_y.
+// moment share F_y h s_i k_M over its track, F_y = m a_y (moment_share here is s_i k_M).
 std::optional<double> InnerLift(double static_share, double track, double h, double moment_share,
                                 double bank) {
   if (moment_share <= 0.0) return std::nullopt;  // this axle reacts none of the moment: its wheels never lift
@@ -54,8 +56,8 @@ CorneringLimits SteadyCorneringLimits(const Vehicle& v, double mu, double bank, 
   r.level_rollover_threshold = r.effective_track / (2.0 * h);
   r.rollover_threshold = BankedLimit(r.level_rollover_threshold, bank);
   r.sliding_limit = BankedLimit(mu, bank);
-  r.front_inner_lift = InnerLift(b / L, t_f, h, model.front_share, bank);
-  r.rear_inner_lift = InnerLift(a / L, t_r, h, 1.0 - model.front_share, bank);
+  r.front_inner_lift = InnerLift(b / L, t_f, h, model.front_share * model.moment_factor, bank);
+  r.rear_inner_lift = InnerLift(a / L, t_r, h, (1.0 - model.front_share) * model.moment_factor, bank);
   const double inf = 1e300;
   r.first_limit =
       r.sliding_limit.value_or(inf) <= r.rollover_threshold.value_or(inf) ? "sliding" : "rollover";

@@ -29,6 +29,8 @@ void Check(const CorneringCase& c, const LateralLoadTransferModel& model) {
               "");
   k.InRange("lateral transfer front share", model.front_share, Range::Closed(0.0, 1.0),
             Dimension::kDimensionless, "");
+  k.InRange("lateral transfer moment factor", model.moment_factor, Range::Closed(1.0, 3.0),
+            Dimension::kDimensionless, "");
   k.ThrowIfAny();
 }
 
@@ -55,7 +57,7 @@ CorneringLoads Compute(const Vehicle& v, const CorneringCase& c, double a_x, dou
   r.front_axle_load = (normal * b - m * a_x * h - drag * aero.centre_of_pressure_height) / L - lift_f;
   r.rear_axle_load = r.normal_total - r.front_axle_load;
   // Lateral transfer onto the outer wheels: each axle's share of F_y h over its track.
-  const double moment = r.lateral_force * h;
+  const double moment = r.lateral_force * h * model.moment_factor;
   r.front_transfer = model.front_share * moment / v.dimensions.track_front;
   r.rear_transfer = (1.0 - model.front_share) * moment / v.dimensions.track_rear;
   const double n[4] = {
@@ -170,8 +172,9 @@ CorneringLoads SolveCorneringLoads(const Vehicle& v, const CorneringCase& c,
                   ""});
     explain->Add({"Lateral transfer across the front axle",
                   "book section 1.6.1",
-                  "dN_f = s_f F_y h / t_f",
+                  "dN_f = s_f k_M F_y h / t_f",
                   {{"s_f", model.front_share, ""},
+                   {"k_M", model.moment_factor, ""},
                    {"F_y", r.lateral_force, "N"},
                    {"h", h, "m"},
                    {"t_f", v.dimensions.track_front, "m"}},
@@ -179,8 +182,9 @@ CorneringLoads SolveCorneringLoads(const Vehicle& v, const CorneringCase& c,
                   model.source});
     explain->Add({"Lateral transfer across the rear axle",
                   "book section 1.6.1",
-                  "dN_r = (1 - s_f) F_y h / t_r",
+                  "dN_r = (1 - s_f) k_M F_y h / t_r",
                   {{"s_f", model.front_share, ""},
+                   {"k_M", model.moment_factor, ""},
                    {"F_y", r.lateral_force, "N"},
                    {"t_r", v.dimensions.track_rear, "m"}},
                   {"dN_r", r.rear_transfer, "N"},

@@ -335,12 +335,14 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
       const double lateral = 2.0 * w / g * o.lateral_acceleration;
       const Vec3 f_outer{0, -lateral * outer / (outer + inner), outer};
       const Vec3 f_inner{0, -lateral * inner / (outer + inner), inner};
-      loads.push_back({"cornering (outer wheel)", f_outer, false, MirrorY(f_inner), 0.0});
+      // Both tyres push towards the centre of the turn: the inner (right) wheel's force is in vehicle axes as
+      // the outer one's, not mirrored.
+      loads.push_back({"cornering (outer wheel)", f_outer, false, f_inner, 0.0});
       if (o.longitudinal_acceleration < 0.0) {
         const double share = is_front ? out.brake_front_share : 1.0 - out.brake_front_share;
         const double fx = -share * v.mass.total * deceleration / 2.0;
         loads.push_back({"braking in the turn (outer wheel)", f_outer + Vec3{fx, 0, sign * dw},
-                         p.inboard_brakes, MirrorY(f_inner + Vec3{fx, 0, sign * dw}), 0.0});
+                         p.inboard_brakes, f_inner + Vec3{fx, 0, sign * dw}, 0.0});
       }
     }
     for (WheelLoad& load : loads) {

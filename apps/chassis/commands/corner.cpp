@@ -12,6 +12,8 @@
 #include "chassis/core/error.hpp"
 #include "chassis/mechanics/cornering.hpp"
 #include "chassis/mechanics/wheel_loads.hpp"
+#include "chassis/suspension/cornering_transfer.hpp"
+#include "chassis/suspension/suspension_analysis.hpp"
 #include "command_registry.hpp"
 #include "common.hpp"
 
@@ -168,10 +170,23 @@ void Register(CLI::App& app) {
     }
     cc.speed = speed.value_or(0.0);
     Explanation ex;
+    // With suspension data the roll centres and roll stiffnesses share the overturning moment between the
+    // axles (book Sect. 3.8); without, the rigid-body split of chapter 1.
+    std::optional<mechanics::LateralLoadTransferModel> model;
+    if (file.suspension) {
+      try {
+        const auto s = suspension::AnalyseSuspension(v, *file.suspension);
+        model = suspension::CorneringTransferModel(v, s.load_transfer);
+        ex.Section("Lateral load transfer of the suspension (book section 3.8)");
+        ex.Append(s.load_transfer.explanation);
+      } catch (const SolverError& e) {
+        throw InputError(file.source + ": " + e.what());
+      }
+    }
     ex.Section("Steady-state limits (book section 1.6.1)");
-    const auto limits = mechanics::SteadyCorneringLimits(v, cc.friction, cc.bank, radius, std::nullopt, &ex);
+    const auto limits = mechanics::SteadyCorneringLimits(v, cc.friction, cc.bank, radius, model, &ex);
     ex.Section("Wheel loads and friction demand (book section 1.6.2)");
-    const auto loads = mechanics::SolveCorneringLoads(v, cc, std::nullopt, &ex);
+    const auto loads = mechanics::SolveCorneringLoads(v, cc, model, &ex);
     Emit(BuildReport(v, cc, radius, loads, limits, std::move(ex)), args->common);
   });
 }

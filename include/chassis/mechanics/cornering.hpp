@@ -24,8 +24,12 @@ namespace chassis::mechanics {
 /// the steady-state lateral force divides between the axles, by the yaw-moment balance). A suspension model
 /// (roll centres and roll stiffnesses) supplies its own share through this struct.
 struct LateralLoadTransferModel {
-  double front_share = 0.5;  ///< share of F_y h reacted at the front axle, [0, 1]
+  double front_share = 0.5;  ///< share of the overturning moment reacted at the front axle, [0, 1]
   std::string source;        ///< where the share comes from, for reports
+  /// k_M = overturning moment / (F_y h), [1, 3]: 1 for a rigid body; above 1 when the sprung body rolls and
+  /// its CG moves outwards by d phi (book Eq. 3.18: k_M = 1 + m_s g d phi / (m A_y h), independent of A_y
+  /// in the linear roll model). Each axle's transfer is then dN = share k_M F_y h / t.
+  double moment_factor = 1.0;
 };
 
 /// The rigid-body split: front_share = b / L.
