@@ -10,7 +10,7 @@ using suspension::MountBody;
 using units::Dimension;
 
 LinkageType TypeOf(const std::string& name) {
-  for (int i = 0; i <= static_cast<int>(LinkageType::kSolidAxleWatts); ++i) {
+  for (int i = 0; i <= static_cast<int>(LinkageType::kTwistBeam); ++i) {
     const auto t = static_cast<LinkageType>(i);
     if (suspension::LinkageTypeName(t) == name) return t;
   }
@@ -123,6 +123,7 @@ suspension::AxleSuspension ReadAxle(TableReader t) {
   s.bump_travel = t.OptionalQuantity("bump_travel", Dimension::kLength).value_or(s.bump_travel);
   s.rebound_travel = t.OptionalQuantity("rebound_travel", Dimension::kLength).value_or(s.rebound_travel);
   s.rack_travel = t.OptionalQuantity("rack_travel", Dimension::kLength).value_or(0.0);
+  s.beam_roll_stiffness = t.OptionalQuantity("beam_roll_stiffness", Dimension::kAngularStiffness);
   s.inboard_brakes = t.OptionalChoice("brakes", {"outboard", "inboard"}).value_or("outboard") == "inboard";
   t.Finish();
   return s;

@@ -1,6 +1,9 @@
 #include "chassis/suspension/anti_pitch.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "chassis/core/constants.hpp"
 #include "chassis/core/parameter_check.hpp"
@@ -29,10 +32,15 @@ AntiPitchResult AnalyseAntiPitch(const AntiPitchInput& in) {
             "");
   c.InRange("drive front share", in.drive_front_share, Range::Closed(0.0, 1.0), Dimension::kDimensionless,
             "");
-  for (const auto* a : {&in.front, &in.rear}) {
-    c.InRange("wheel rate", a->wheel_rate, Range::Positive(1e8), Dimension::kStiffness, "N/mm");
-    c.InRange("path slope", a->patch_path_slope, Range::Closed(-10.0, 10.0), Dimension::kDimensionless, "");
-    c.InRange("path slope", a->centre_path_slope, Range::Closed(-10.0, 10.0), Dimension::kDimensionless, "");
+  for (const auto& [name, a] : {std::pair{"front", &in.front}, std::pair{"rear", &in.rear}}) {
+    const std::string axle(name);
+    c.InRange(axle + " wheel rate", a->wheel_rate, Range::Positive(1e8), Dimension::kStiffness, "N/mm");
+    if (a->tyre_rate)
+      c.InRange(axle + " tyre rate", *a->tyre_rate, Range::Positive(1e8), Dimension::kStiffness, "N/mm");
+    c.InRange(axle + " contact-patch path slope", a->patch_path_slope, Range::Closed(-10.0, 10.0),
+              Dimension::kDimensionless, "");
+    c.InRange(axle + " wheel-centre path slope", a->centre_path_slope, Range::Closed(-10.0, 10.0),
+              Dimension::kDimensionless, "");
   }
   c.ThrowIfAny();
   AntiPitchResult r;
@@ -50,7 +58,10 @@ AntiPitchResult AnalyseAntiPitch(const AntiPitchInput& in) {
   const double dw = in.mass * in.cg_height / in.wheelbase;
   r.pitch_per_braking = dw * (Sink(f, r.anti_dive) + Sink(b, r.anti_lift_rear)) / in.wheelbase;
   r.pitch_per_acceleration = dw * (Sink(f, r.anti_lift_front) + Sink(b, r.anti_squat)) / in.wheelbase;
-  r.zero_pitch_anti_dive = 1.0 + (f.wheel_rate / b.wheel_rate) * (1.0 - r.anti_lift_rear);
+  // Zero pitch with the same tyre model as the pitch angle: the front spring share (1 - AD_0) / k_wf
+  // cancels the rear spring share and both tyres' deflections (Sink(f, AD_0) + Sink(b, AL_r) = 0).
+  const double tyres = (f.tyre_rate ? 1.0 / *f.tyre_rate : 0.0) + (b.tyre_rate ? 1.0 / *b.tyre_rate : 0.0);
+  r.zero_pitch_anti_dive = 1.0 + f.wheel_rate * ((1.0 - r.anti_lift_rear) / b.wheel_rate + tyres);
 
   Explanation& e = r.explanation;
   e.Section("Anti-dive and anti-squat");
@@ -91,20 +102,27 @@ AntiPitchResult AnalyseAntiPitch(const AntiPitchInput& in) {
          {{"xi", xi, ""}, {"tan theta_f", r.tan_front_drive, ""}},
          {"AL_f", r.anti_lift_front * 100.0, "%"},
          ""});
+  std::vector<ExplainValue> pitch_inputs{{"m", in.mass, "kg"},
+                                         {"AD", r.anti_dive * 100.0, "%"},
+                                         {"AL_r", r.anti_lift_rear * 100.0, "%"},
+                                         {"k_wf", f.wheel_rate / 1000, "N/mm"},
+                                         {"k_wr", b.wheel_rate / 1000, "N/mm"}};
+  if (f.tyre_rate) pitch_inputs.push_back({"k_tf", *f.tyre_rate / 1000, "N/mm"});
+  if (b.tyre_rate) pitch_inputs.push_back({"k_tr", *b.tyre_rate / 1000, "N/mm"});
   e.Add({"Pitch gradient under braking",
          "book Sect. 3.11",
          "theta/D = (m h / L) [ (1 - AD)/(2 k_wf) + 1/(2 k_tf) + (1 - AL_r)/(2 k_wr) + 1/(2 k_tr) ] / L",
-         {{"m", in.mass, "kg"}, {"k_wf", f.wheel_rate / 1000, "N/mm"}, {"k_wr", b.wheel_rate / 1000, "N/mm"}},
+         pitch_inputs,
          {"theta/D", r.pitch_per_braking * 180.0 / kPi * kStandardGravity, "deg/g"},
-         f.tyre_rate && b.tyre_rate ? "" : "tyre deflection not included (no tyre_rate)"});
+         f.tyre_rate && b.tyre_rate ? "" : "a tyre without tyre_rate is taken as rigid (1/k_t = 0)"});
   e.Add({"Anti-dive for zero pitch in braking",
          "book Sect. 3.11.1",
-         "AD_0 = 1 + (k_wf / k_wr)(1 - AL_r)",
+         "AD_0 = 1 + k_wf [ (1 - AL_r) / k_wr + 1/k_tf + 1/k_tr ]",
          {{"k_wf", f.wheel_rate / 1000, "N/mm"},
           {"k_wr", b.wheel_rate / 1000, "N/mm"},
           {"AL_r", r.anti_lift_rear * 100, "%"}},
          {"AD_0", r.zero_pitch_anti_dive * 100.0, "%"},
-         "rigid tyres"});
+         "the same tyres as the pitch gradient: 100 % at both axles cancels the spring pitch only"});
   return r;
 }
 

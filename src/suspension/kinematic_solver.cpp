@@ -7,6 +7,7 @@
 
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
+#include "twist_beam_rows.hpp"
 
 namespace chassis::suspension {
 namespace {
@@ -146,6 +147,10 @@ void Evaluate(const LinkageModel& m, int n, const State& s, const KinematicInput
         ++row;
         break;
       }
+      case ConstraintKind::kHeaveArc:
+        twist_beam_rows::HeaveArcRows(body(c.body_point), E(c.body_point), a, s.p, s.theta, row, n, res, j);
+        row += 2;
+        break;
     }
   }
   // Travel inputs: the height of the wheel centre(s).
@@ -161,6 +166,9 @@ void Evaluate(const LinkageModel& m, int n, const State& s, const KinematicInput
   };
   travel_row(m.wheel_centre, in.travel);
   if (m.solid_axle) travel_row(m.right_wheel_centre, in.travel_right);
+  if (m.twist_beam)
+    twist_beam_rows::RightTravelRow(s.r, s.theta, E(m.twist_beam->pivot), E(m.wheel_centre), in.travel_right,
+                                    row, res, j);
 }
 
 void Apply(Pose& pose, const VecX& dq, int n) {
@@ -184,7 +192,7 @@ std::string Describe(const KinematicInputs& in, bool axle) {
 }  // namespace
 
 KinematicSolver::KinematicSolver(LinkageModel model) : model_(std::move(model)) {
-  size_ = model_.crank ? 7 : 6;
+  size_ = model_.crank || model_.twist_beam ? 7 : 6;
   // Hostile input (NaN or infinite coordinates) must not reach the factorisations.
   bool finite = IsFinite(model_.origin) && IsFinite(model_.wheel_centre) && IsFinite(model_.wheel_axis) &&
                 std::isfinite(model_.loaded_radius);
@@ -192,7 +200,7 @@ KinematicSolver::KinematicSolver(LinkageModel model) : model_(std::move(model)) 
     finite = finite && IsFinite(c.body_point) && IsFinite(c.chassis_point) && IsFinite(c.direction) &&
              IsFinite(c.crank_arm) && std::isfinite(c.length);
   if (!finite) throw InputError(model_.label + ": a hardpoint is not a finite number");
-  int equations = model_.solid_axle ? 2 : 1;
+  int equations = TravelInputCount(model_);
   for (const auto& c : model_.constraints) equations += EquationCount(c.kind);
   if (equations != size_)
     throw SolverError(model_.label + ": the linkage has " + std::to_string(equations) + " equations for " +
@@ -201,6 +209,11 @@ KinematicSolver::KinematicSolver(LinkageModel model) : model_(std::move(model)) 
     if ((c.kind == ConstraintKind::kDistance || c.kind == ConstraintKind::kCrankDistance) &&
         !(c.length > 1e-4))
       throw SolverError(model_.label + ": the " + c.members + " has zero length; check its hardpoints");
+  for (const auto& c : model_.constraints)
+    if (c.kind == ConstraintKind::kHeaveArc &&
+        !(std::hypot(c.body_point.x - c.chassis_point.x, c.body_point.z - c.chassis_point.z) > 1e-3))
+      throw SolverError(model_.label + ": the " + c.members +
+                        " lies on the bush line in side view; it must be behind or ahead of it");
   // One degree of freedom per input at design: the Jacobian must be regular there.
   MatX j(size_, size_);
   Jacobian(DesignPose(), {}, j.data());
@@ -336,9 +349,9 @@ Pose KinematicSolver::SolveFrom(const KinematicInputs& from, const Pose& start,
     const double span = std::max({std::abs(dt), std::abs(dr), std::abs(dk)});
     if (step * span < 1e-5) {
       throw SolverError(
-          model_.label + ": cannot reach " + Describe(in, model_.solid_axle) + ": the linkage stops at " +
-          Describe(inputs(lambda), model_.solid_axle) + ", where the " +
-          LockingMembers(pose, inputs(lambda)) +
+          model_.label + ": cannot reach " + Describe(in, TravelInputCount(model_) == 2) +
+          ": the linkage stops at " + Describe(inputs(lambda), TravelInputCount(model_) == 2) +
+          ", where the " + LockingMembers(pose, inputs(lambda)) +
           " lock (a member straightens or a joint runs out of reach); reduce the travel or check "
           "those hardpoints");
     }
@@ -351,21 +364,22 @@ Twist KinematicSolver::Rate(const Pose& pose, const KinematicInputs& in, RateInp
   MatX j(n, n);
   VecX r(n), rhs = VecX::Zero(n);
   Evaluate(model_, n, At(pose), in, r.data(), &j);
-  const int travel_row = n - (model_.solid_axle ? 2 : 1);
+  const bool two = TravelInputCount(model_) == 2;
+  const int travel_row = n - TravelInputCount(model_);
   switch (which) {
     case RateInput::kTravel:
       rhs(travel_row) = 1.0;
       break;
     case RateInput::kTravelRight:
-      if (model_.solid_axle) rhs(travel_row + 1) = 1.0;
+      if (two) rhs(travel_row + 1) = 1.0;
       break;
     case RateInput::kHeave:
       rhs(travel_row) = 1.0;
-      if (model_.solid_axle) rhs(travel_row + 1) = 1.0;
+      if (two) rhs(travel_row + 1) = 1.0;
       break;
     case RateInput::kRoll:
       rhs(travel_row) = 1.0;
-      if (model_.solid_axle) rhs(travel_row + 1) = -1.0;
+      if (two) rhs(travel_row + 1) = -1.0;
       break;
     case RateInput::kRack: {
       // -dPhi/drack: a steered link's residual (|d|^2 - l^2)/2l changes by -d_y/l per unit rack.
@@ -384,8 +398,8 @@ Twist KinematicSolver::Rate(const Pose& pose, const KinematicInputs& in, RateInp
   }
   const Eigen::FullPivLU<MatX> lu(j);
   if (!lu.isInvertible())
-    throw SolverError(model_.label + ": the linkage locks at " + Describe(in, model_.solid_axle) + " (the " +
-                      LockingMembers(pose, in) + "): no velocity analysis is possible there");
+    throw SolverError(model_.label + ": the linkage locks at " + Describe(in, TravelInputCount(model_) == 2) +
+                      " (the " + LockingMembers(pose, in) + "): no velocity analysis is possible there");
   const VecX q = lu.solve(rhs);
   Twist t;
   t.velocity = U(q.head<3>());

@@ -5,6 +5,7 @@
 
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
+#include "chassis/suspension/twist_beam.hpp"
 
 namespace chassis::suspension {
 namespace {
@@ -47,21 +48,23 @@ KinematicSweep SweepKinematics(const KinematicSolver& solver, const AxleSuspensi
         " deg is outside (0, 10] deg");
   const LinkageModel& m = solver.model();
   const bool axle = m.solid_axle;
-  const RateInput heave_input = axle ? RateInput::kHeave : RateInput::kTravel;
+  const bool twist = m.twist_beam.has_value();
+  const bool two = TravelInputCount(m) == 2;  // a solid axle or a twist beam: both wheels are inputs
+  const RateInput heave_input = two ? RateInput::kHeave : RateInput::kTravel;
   KinematicSweep out;
   out.label = m.label;
   out.type = m.type;
 
   auto inputs = [&](double left, double right, double rack) {
-    return KinematicInputs{left, axle ? right : 0.0, rack};
+    return KinematicInputs{left, two ? right : 0.0, rack};
   };
   auto heave_point = [&](double travel, const Pose& pose) {
     const KinematicInputs in = inputs(travel, travel, 0.0);
     HeavePoint h;
     h.travel = travel;
     h.geometry = AnalyseCorner(solver, pose, in, heave_input);
-    if (axle) {
-      const auto rc = RollCentreOfAxle(solver, pose, in);
+    if (two) {
+      const auto rc = axle ? RollCentreOfAxle(solver, pose, in) : RollCentreOfTwistBeam(solver, pose, in);
       h.roll_centre_height = rc ? rc->height : 0.0;
     } else {
       h.roll_centre_height = h.geometry.roll_centre_height;
@@ -110,7 +113,7 @@ KinematicSweep SweepKinematics(const KinematicSolver& solver, const AxleSuspensi
   out.design_roll_centre_height = zero.roll_centre_height;
   out.roll_spring_motion_ratio = zero.geometry.spring_motion_ratio;
   out.roll_bar_motion_ratio = zero.geometry.bar_motion_ratio;
-  if (axle) {
+  if (two) {
     const Twist roll = solver.Rate(design, inputs(0.0, 0.0, 0.0), RateInput::kRoll);
     if (m.spring) out.roll_spring_motion_ratio = ElementCompressionRate(solver, design, roll, *m.spring);
     if (m.bar_link)
@@ -142,6 +145,13 @@ KinematicSweep SweepKinematics(const KinematicSolver& solver, const AxleSuspensi
       const Vec3 right_axis = MirrorY(solver.Direction(pose, m.right_wheel_axis));
       r.camber_left = GroundCamber(left_axis, roll);
       r.camber_right = GroundCamber(right_axis, -roll);
+    } else if (twist) {
+      // The left half is the body; the right half is its mirror image twisted the other way.
+      const KinematicInputs in = inputs(r.travel_left, r.travel_right, 0.0);
+      const Pose pose = solver.SolveFromDesign(in);
+      r.roll_centre = RollCentreOfTwistBeam(solver, pose, in);
+      r.camber_left = GroundCamber(solver.Direction(pose, m.wheel_axis), roll);
+      r.camber_right = GroundCamber(solver.Direction(TwistBeamRightHalf(solver, pose), m.wheel_axis), -roll);
     } else {
       const KinematicInputs in_left = inputs(r.travel_left, 0.0, 0.0),
                             in_right = inputs(r.travel_right, 0.0, 0.0);
@@ -158,7 +168,7 @@ KinematicSweep SweepKinematics(const KinematicSolver& solver, const AxleSuspensi
   }
 
   // Steering: rack travel at zero wheel travel.
-  if (s.rack_travel > 0.0 && !axle && Steered(m)) {
+  if (s.rack_travel > 0.0 && !two && Steered(m)) {
     const int n = o.steer_points;
     std::vector<Pose> poses(n);
     const int mid = n / 2;

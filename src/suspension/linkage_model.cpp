@@ -19,9 +19,13 @@ int EquationCount(ConstraintKind k) {
       return 3;
     case ConstraintKind::kCrankDistance:
       return 1;
+    case ConstraintKind::kHeaveArc:
+      return 2;
   }
   return 1;
 }
+
+int TravelInputCount(const LinkageModel& m) { return m.solid_axle || m.twist_beam ? 2 : 1; }
 
 Vec3 WheelAxis(double camber, double toe) {
   return {std::sin(toe) * std::cos(camber), std::cos(toe) * std::cos(camber), -std::sin(camber)};
@@ -155,6 +159,25 @@ class Builder {
         Revolute("swing axis", P("pivot_front"), P("pivot_rear"));
         Elastic(MountBody::kUpright);
         break;
+      case LinkageType::kTwistBeam: {
+        const Vec3 pivot = P("pivot"), centre = P("beam_shear_centre");
+        Constraint bush;
+        bush.kind = ConstraintKind::kCoincident;
+        bush.members = "trailing arm bush";
+        bush.body_point = pivot;
+        bush.chassis_point = pivot;
+        m_.constraints.push_back(bush);
+        Constraint beam;
+        beam.kind = ConstraintKind::kHeaveArc;
+        beam.members = "cross beam (shear centre)";
+        beam.body_point = centre;
+        beam.chassis_point = pivot;
+        beam.direction = {0.0, 1.0, 0.0};
+        m_.constraints.push_back(beam);
+        m_.twist_beam = TwistBeamAxes{pivot, centre};
+        Elastic(MountBody::kUpright);
+        break;
+      }
       case LinkageType::kSolidAxle4Link:
       case LinkageType::kSolidAxlePanhard:
       case LinkageType::kSolidAxleWatts: {

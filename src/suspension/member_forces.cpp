@@ -37,6 +37,11 @@ Eigen::Matrix<double, 6, 1> Column(const Vec3& force, const Vec3& point, const V
 MemberForceCase AnalyseMemberForces(const KinematicSolver& solver, const Pose& pose,
                                     const KinematicInputs& in, const WheelLoad& load) {
   const LinkageModel& m = solver.model();
+  if (m.twist_beam)
+    throw SolverError(
+        m.label +
+        ": member forces of a twist beam are not modelled (its two halves are two bodies joined "
+        "by the beam; the solver's body is only the left half)");
   const int n = solver.size();
   const Vec3 p = pose.position;
   MatX j(n, n);
@@ -164,6 +169,7 @@ MemberForceCase AnalyseMemberForces(const KinematicSolver& solver, const Pose& p
       }
       case ConstraintKind::kLineThroughPoint:
       case ConstraintKind::kPointOnLine:
+      case ConstraintKind::kHeaveArc:
       case ConstraintKind::kCoincident: {
         // Reactions: the force part of -sum lambda grad(g), which is a force at the joint (the top mount for
         // a strut).

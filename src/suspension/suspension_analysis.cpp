@@ -69,7 +69,7 @@ AxleRates AxleRatesOf(const AxleSuspension& s, const KinematicSweep* k, double t
       r.wheel_rate = WheelRate(*s.spring_rate, *g.spring_motion_ratio);
     }
     if (e) {
-      if (!IsSolidAxle(s.type))
+      if (!IsSolidAxle(s.type) && s.type != LinkageType::kTwistBeam)
         e->Add(
             Step("Roll centre height, " + axle + " (3D kinematics)", "book Sect. 3.7.1",
                  "h_rc = y_C v_y(C) / v_z(C)",
@@ -96,7 +96,8 @@ AxleRates AxleRatesOf(const AxleSuspension& s, const KinematicSweep* k, double t
     }
     // In roll the springs of a beam axle move by their own (smaller) motion ratio; of an independent axle by
     // the heave one, so that the wheel rate in roll is the wheel rate.
-    const bool beam = IsSolidAxle(s.type) && s.spring_rate && k->roll_spring_motion_ratio && !s.wheel_rate;
+    const bool beam = (IsSolidAxle(s.type) || s.type == LinkageType::kTwistBeam) && s.spring_rate &&
+                      k->roll_spring_motion_ratio && !s.wheel_rate;
     const double roll_rate = beam ? WheelRate(*s.spring_rate, *k->roll_spring_motion_ratio) : r.wheel_rate;
     r.spring_roll_stiffness = SpringRollStiffness(roll_rate, track);
     if (e && beam)
@@ -120,8 +121,15 @@ AxleRates AxleRatesOf(const AxleSuspension& s, const KinematicSweep* k, double t
       r.bar_roll_stiffness = BarRollStiffness(bar, track, *mr);
       if (e) ExplainBarRollStiffness(bar, track, *mr, axle, *e);
     }
-    r.roll_stiffness = r.spring_roll_stiffness + r.bar_roll_stiffness;
-    if (e)
+    r.beam_roll_stiffness = s.beam_roll_stiffness.value_or(0.0);
+    r.roll_stiffness = r.spring_roll_stiffness + r.bar_roll_stiffness + r.beam_roll_stiffness;
+    if (e && s.beam_roll_stiffness)
+      e->Add(Step("Roll stiffness, " + axle, "book Sect. 3.4.2, 3.8", "K = K_s + K_bar + K_beam",
+                  {{"K_s", r.spring_roll_stiffness * kPi / 180.0, "N m/deg"},
+                   {"K_bar", r.bar_roll_stiffness * kPi / 180.0, "N m/deg"},
+                   {"K_beam", r.beam_roll_stiffness * kPi / 180.0, "N m/deg"}},
+                  {"K", r.roll_stiffness * kPi / 180.0, "N m/deg"}, "the twist beam's torsion given"));
+    else if (e)
       e->Add(Step("Roll stiffness, " + axle, "book Sect. 3.4.2, 3.8", "K = K_s + K_bar",
                   {{"K_s", r.spring_roll_stiffness * kPi / 180.0, "N m/deg"},
                    {"K_bar", r.bar_roll_stiffness * kPi / 180.0, "N m/deg"}},
@@ -306,6 +314,10 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
     const bool is_front = axle == &out.front;
     const AxleSuspension& p = is_front ? s.front : s.rear;
     if (!axle->kinematics) continue;
+    if (p.type == LinkageType::kTwistBeam) {
+      out.notes.push_back("the " + axle->name + " twist beam: member forces are not modelled yet");
+      continue;
+    }
     const KinematicSolver solver(BuildLinkageModel(p, axle->name));
     const AxleLoadTransfer& lt = is_front ? out.load_transfer.front : out.load_transfer.rear;
     const double w = lt.static_wheel_load;

@@ -31,6 +31,7 @@ constexpr std::array kTypes = {
     TypeEntry{LinkageType::kSolidAxle4Link, "solid_axle_4link"},
     TypeEntry{LinkageType::kSolidAxlePanhard, "solid_axle_panhard"},
     TypeEntry{LinkageType::kSolidAxleWatts, "solid_axle_watts"},
+    TypeEntry{LinkageType::kTwistBeam, "twist_beam"},
 };
 
 // Optional hardpoints every linkage may carry: the road spring, the damper and the anti-roll bar's drop link.
@@ -116,6 +117,13 @@ std::vector<HardpointSpec> Specs(LinkageType t) {
       }
       v.push_back({"wheel_centre", true, "centre of the left wheel (on the axle)"});
       break;
+    case LinkageType::kTwistBeam:
+      v = {{"pivot", true, "body bush of the left trailing arm (mirrored for the right)"},
+           {"beam_shear_centre", true,
+            "shear centre of the cross beam at the vehicle centreline (y = 0); each wheel rolls about the "
+            "line from its bush to it"},
+           {"wheel_centre", true, "centre of the left wheel (on the trailing arm)"}};
+      break;
   }
   AddElasticPoints(v);
   return v;
@@ -166,6 +174,8 @@ std::vector<std::pair<std::string, std::string>> Members(LinkageType t) {
               {"watts_crank_top", "watts_crank_bottom"},
               {"watts_crank_top", "watts_link_top_chassis"},
               {"watts_crank_bottom", "watts_link_bottom_chassis"}};
+    case LinkageType::kTwistBeam:
+      return {{"pivot", "beam_shear_centre"}, {"pivot", "wheel_centre"}};
     case LinkageType::kLumped:
       return {};
   }
@@ -215,6 +225,12 @@ void CheckAxle(ParameterChecker& c, const std::string& axle, const AxleSuspensio
         !lumped, q + "diameter",
         p + "anti_roll_bar: a lumped axle's roll_stiffness already includes its anti-roll bar; remove one");
   }
+  c.Require(!s.beam_roll_stiffness || s.type == LinkageType::kTwistBeam, p + "beam_roll_stiffness",
+            p + "beam_roll_stiffness belongs to a twist_beam; a " + LinkageTypeName(s.type) +
+                " takes an anti_roll_bar instead");
+  if (s.beam_roll_stiffness)
+    c.InRange(p + "beam_roll_stiffness", *s.beam_roll_stiffness, Range::Positive(1e7),
+              Dimension::kAngularStiffness, "N m/deg");
   if (lumped) {
     c.Require(s.roll_centre_height.has_value(), p + "roll_centre_height",
               p + "roll_centre_height is missing: a lumped axle needs it, e.g. \"60 mm\"");
@@ -288,6 +304,24 @@ void CheckAxle(ParameterChecker& c, const std::string& axle, const AxleSuspensio
   c.Require(has_springs || s.wheel_rate.has_value(), p + "spring_lower",
             p + "spring_lower and spring_upper are missing: give the spring's seats for its motion ratio, or "
                 "wheel_rate at the wheel");
+  if (s.type == LinkageType::kTwistBeam) {
+    // The roll axis runs from the bush to the shear centre at the centreline: off the centreline the two
+    // halves would not meet, and on the bush line (in side view) the beam would add no roll kinematics.
+    const Vec3 pivot = s.hardpoints.at("pivot"), sc = s.hardpoints.at("beam_shear_centre");
+    c.Require(std::abs(sc.y) <= 1e-3, p + "beam_shear_centre",
+              p + "beam_shear_centre = [" + Mm(sc.x) + ", " + Mm(sc.y) + ", " + Mm(sc.z) +
+                  "] is off the vehicle centreline: its y must be 0 mm (within 1 mm); the cross beam's shear "
+                  "centre of a symmetric twist beam lies on the centreline");
+    c.Require(pivot.y > 0.05, p + "pivot",
+              p + "pivot = [" + Mm(pivot.x) + ", " + Mm(pivot.y) + ", " + Mm(pivot.z) +
+                  "] must be the LEFT bush, at least 50 mm left of the centreline (y > 0)");
+    const double side = std::hypot(sc.x - pivot.x, sc.z - pivot.z);
+    c.Require(side >= 0.02, p + "beam_shear_centre",
+              p + "beam_shear_centre is " + Mm(side) +
+                  " from the line through the pivots in side view: it "
+                  "must lie at least 20 mm behind or ahead of it (on that line the axle is two trailing "
+                  "arms: use type = \"trailing_arm\")");
+  }
   const Vec3 wc = s.hardpoints.at("wheel_centre");
   Length(c, p + "wheel_centre", wc.z, Range{0.1, 1.0, false, true});
   c.Require(std::abs(2.0 * wc.y - track) <= 0.1 * track, p + "wheel_centre",

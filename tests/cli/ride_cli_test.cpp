@@ -223,6 +223,7 @@ TEST(RideCli, BadInputsAreExplained) {
       {kBook + " --road C", "--road needs --damper"},
       {kBook + " --damper \"1500 N s/m\" --road Q", "unknown road class 'Q'"},
       {"ride road --class Q", "unknown road class 'Q': give an ISO 8608 class, one of A, B, C, D, E, F, G, H"},
+      {"ride road --road Z", "unknown road class 'Z'"},
       {"ride road --class C --speed \"0 km/h\"", "needs a speed > 0"},
       {"ride road", "give --class A..H"},
       {"ride road --classify /nonexistent.csv", "nonexistent"},

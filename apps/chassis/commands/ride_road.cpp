@@ -199,7 +199,7 @@ void AddRoad(CLI::App& ride) {
                                 "generated profiles and the classification of a profile");
   auto a = std::make_shared<Args>();
   AddOutputOptions(c, a->common);
-  c->add_option("--class", a->road_class, "ISO 8608 class A (very good) to H (very poor)");
+  c->add_option("--class,--road", a->road_class, "ISO 8608 class A (very good) to H (very poor)");
   c->add_option("--kappa", a->kappa, "Or the book's S(n) = kappa n^-2.5 (Eq. 3.72), kappa in m^3 (cycles/m)^2.5");
   c->add_option("--speed", a->speed, "Speed for the temporal spectrum, e.g. \"80 km/h\"");
   c->add_option("--length", a->length, "Generate a profile of this length, e.g. \"1 km\" (curve profile)");

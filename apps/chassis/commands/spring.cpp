@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
@@ -12,8 +13,18 @@
 #include "chassis/suspension/spring_types.hpp"
 #include "command_registry.hpp"
 #include "common.hpp"
+#include "spring_cli.hpp"
 
 namespace chassis::cli {
+
+void spring_cli::RethrowNamingOption(const InputError& e, std::initializer_list<OptionName> names) {
+  const std::string message = e.what();
+  for (const auto& n : names)
+    if (message.rfind(std::string(n.parameter) + " ", 0) == 0)
+      throw InputError(std::string(n.option) + " " + n.text + ": " + message);
+  throw e;
+}
+
 namespace {
 
 using units::Dimension;
@@ -105,12 +116,17 @@ void AddTorsionBar(CLI::App* c) {
     if (!a->lever.empty()) lever = ParseOption("--lever", a->lever, Dimension::kLength);
     Report rep;
     rep.title = "Torsion bar";
-    const double kt = suspension::TorsionBarStiffness(g, d, di, len);
+    const double kt = spring_cli::NamingOptions({{"torsion bar shear modulus", "--shear-modulus", a->shear},
+                                                 {"torsion bar diameter", "--diameter", a->diameter},
+                                                 {"torsion bar bore", "--inner-diameter", a->inner},
+                                                 {"torsion bar length", "--length", a->length}},
+                                                [&] { return suspension::TorsionBarStiffness(g, d, di, len); });
     AddSummary(rep, "Torsional stiffness", kt, "N m/rad");
     rep.json["torsional_stiffness_N_m_rad"] = kt;
     rep.json["rate_at_lever_N_mm"] = nullptr;
     if (lever) {
-      const double k = suspension::TorsionBarRateAtLever(kt, *lever);
+      const double k = spring_cli::NamingOptions({{"lever", "--lever", a->lever}},
+                                                 [&] { return suspension::TorsionBarRateAtLever(kt, *lever); });
       AddSummary(rep, "Rate at the lever", k / 1000.0, "N/mm");
       rep.json["rate_at_lever_N_mm"] = k / 1000.0;
     }
@@ -139,13 +155,19 @@ void AddLeaf(CLI::App* c) {
     if (!a->load.empty()) load = ParseOption("--load", a->load, Dimension::kForce);
     Report rep;
     rep.title = "Leaf spring";
-    const double k = suspension::LeafSpringRate(s);
+    const double k = spring_cli::NamingOptions({{"leaves", "--leaves", std::to_string(a->leaves)},
+                                                {"leaf width", "--width", a->width},
+                                                {"leaf thickness", "--thickness", a->thickness},
+                                                {"leaf span", "--span", a->span},
+                                                {"Young's modulus", "--youngs-modulus", a->youngs}},
+                                               [&] { return suspension::LeafSpringRate(s); });
     AddSummary(rep, "Rate", k / 1000.0, "N/mm");
     rep.json["rate_N_mm"] = k / 1000.0;
     rep.json["stress_MPa"] = nullptr;
     rep.json["deflection_mm"] = nullptr;
     if (load) {
-      const double sigma = suspension::LeafSpringStress(s, *load);
+      const double sigma = spring_cli::NamingOptions({{"leaf spring load", "--load", a->load}},
+                                                     [&] { return suspension::LeafSpringStress(s, *load); });
       AddSummary(rep, "Bending stress", sigma / 1e6, "MPa");
       rep.json["stress_MPa"] = sigma / 1e6;
       rep.json["deflection_mm"] = *load / k * 1000.0;
@@ -200,11 +222,14 @@ void AddRisingRate(CLI::App* c) {
 void Register(CLI::App& app) {
   auto* c = app.add_subcommand(
       "spring",
-      "Spring design calculators (book section 3.4): `chassis spring coil|torsion-bar|leaf|rising-rate`");
+      "Spring design calculators (book sections 3.4, 3.9): `chassis spring "
+      "coil|torsion-bar|leaf|rising-rate|air|from-wheel-rate`");
   c->require_subcommand(1);
   AddTorsionBar(c);
   AddLeaf(c);
   AddRisingRate(c);
+  spring_cli::AddAirSpring(c);
+  spring_cli::AddFromWheelRate(c);
   auto* coil =
       c->add_subcommand("coil",
                         "Coil spring: active coils for a rate, k = G d^4 / (8 n D^3), Wahl stress, solid "

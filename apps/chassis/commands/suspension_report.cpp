@@ -59,6 +59,7 @@ void AddAxle(Report& rep, const AxleAnalysis& a, const suspension::AxleSuspensio
   j["roll_stiffness_N_m_deg"] = rates.roll_stiffness / kDeg;
   j["spring_roll_stiffness_N_m_deg"] = rates.spring_roll_stiffness / kDeg;
   j["bar_roll_stiffness_N_m_deg"] = rates.bar_roll_stiffness / kDeg;
+  j["beam_roll_stiffness_N_m_deg"] = rates.beam_roll_stiffness / kDeg;
   j["bar_torsional_stiffness_N_m_rad"] = Opt(rates.bar_torsional_stiffness);
   j["spring_rate_N_mm"] = Opt(rates.spring_rate, 1.0 / kMm);
   j["motion_ratio_spring"] = Opt(rates.spring_motion_ratio);
@@ -109,6 +110,8 @@ void AddAxle(Report& rep, const AxleAnalysis& a, const suspension::AxleSuspensio
   row("spring rate for the target frequency", Or(rates.spring_rate_for_target, 1.0 / kMm), "N/mm");
   row("roll stiffness, springs", rates.spring_roll_stiffness / kDeg, "N m/deg");
   row("roll stiffness, anti-roll bar", rates.bar_roll_stiffness / kDeg, "N m/deg");
+  if (rates.beam_roll_stiffness > 0.0)
+    row("roll stiffness, twist beam", rates.beam_roll_stiffness / kDeg, "N m/deg");
   row("roll stiffness, total", rates.roll_stiffness / kDeg, "N m/deg");
 
   if (a.kinematics) {

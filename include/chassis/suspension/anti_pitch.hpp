@@ -17,8 +17,11 @@
 /// 100 % means no pitch of that axle's springs. The pitch angle under a deceleration D (load transfer
 /// dW = m D h / L): the front sinks by dW (1 - AD) / (2 k_wf) + dW / (2 k_tf), the rear rises by
 /// dW (1 - AL_r) / (2 k_wr) + dW / (2 k_tr), theta = (sink + rise) / L (nose down); likewise nose up in
-/// acceleration. The zero-pitch anti-dive under braking makes the front spring deflection cancel the rear's:
-/// AD_0 = 1 + (k_wf / k_wr)(1 - AL_r) (tyres rigid).
+/// acceleration. The zero-pitch anti-dive under braking is the AD that makes this pitch angle zero, with the
+/// same tyre model (the tyres of an axle with tyre_rate deflect, the others are rigid):
+///   AD_0 = 1 + k_wf [ (1 - AL_r) / k_wr + 1 / k_tf + 1 / k_tr ]
+/// which is 1 + (k_wf / k_wr)(1 - AL_r) with rigid tyres; then 100 % anti at both axles gives zero pitch, while
+/// the tyres' own deflection (the full load transfer, which no linkage can relieve) needs AD_0 above 100 %.
 
 #include <optional>
 
@@ -33,7 +36,7 @@ struct AxlePitchGeometry {
   bool inboard_brakes = false;      ///< brake torque reacted by the body
   bool beam_axle = false;           ///< drive torque reacted by the axle housing (contact-patch line)
   double wheel_rate = 0.0;          ///< k_w per wheel in N/m, > 0
-  std::optional<double> tyre_rate;  ///< k_t per wheel in N/m; absent: rigid tyre
+  std::optional<double> tyre_rate;  ///< k_t per wheel in N/m, (0, 1e8]; absent: rigid tyre
 };
 
 struct AntiPitchInput {
@@ -53,7 +56,7 @@ struct AntiPitchResult {
   double tan_front_braking = 0.0, tan_rear_braking = 0.0, tan_front_drive = 0.0, tan_rear_drive = 0.0;
   double pitch_per_braking = 0.0;       ///< rad of nose-down pitch per m/s^2 of deceleration
   double pitch_per_acceleration = 0.0;  ///< rad of nose-up pitch per m/s^2 of acceleration
-  double zero_pitch_anti_dive = 0.0;    ///< AD_0, fraction
+  double zero_pitch_anti_dive = 0.0;    ///< AD_0, fraction: pitch_per_braking is zero at AD = AD_0
   Explanation explanation;
 };
 

@@ -8,7 +8,8 @@
 /// Body roll phi (positive with the left side up, ISO 8855) moves the wheels by s_left = -y_C tan(phi) and
 /// s_right = +y_C tan(phi) relative to the body, y_C the design half-track of the contact patches. The
 /// right-hand corner of an independent axle is the mirror image of the left one: at wheel travel s and rack
-/// travel r it is the left corner at s and -r, mirrored.
+/// travel r it is the left corner at s and -r, mirrored. A twist beam's heave moves both wheels together (its
+/// rates are per unit heave), its roll centre is that of its roll mode (twist_beam.hpp).
 
 #include <optional>
 #include <string>

@@ -12,6 +12,9 @@
 ///   a spherical joint to the chassis, B = A                 (3 equations)
 ///   a crank link of a Watt's linkage, |E(B, theta) - A| = l with the crank end E turned by theta about its
 ///   pivot
+///   a body point B of a twist beam's left half that stays where the heave rotation H(theta) about the
+///   lateral axis through the bush A puts it: (B - A) and H(theta)(B0 - A) agree in y and in direction in
+///   side view                                               (2 equations)
 /// and the prescribed inputs close the system: the height of the wheel centre (wheel travel) for an
 /// independent corner, of both wheel centres (heave and roll) for a solid axle. The rack travel moves the
 /// steered links' chassis points along y. This is the closure formulation of multibody kinematics (e.g. Haug,
@@ -33,6 +36,8 @@ enum class ConstraintKind {
   kPointOnLine,       ///< body point B on the chassis line through A along `direction` (2 equations)
   kCoincident,        ///< B = A (3 equations)
   kCrankDistance,     ///< |B + R_theta crank_arm - A| = length, crank axis `direction` (1 equation)
+  kHeaveArc,          ///< twist beam: B on the arc of B0 about the lateral axis through A at the heave angle
+                      ///< theta: y_B = y_B0 and y . ((B - A) x H(theta)(B0 - A)) / l_xz = 0 (2 equations)
 };
 
 /// Number of scalar equations of a constraint kind.
@@ -68,12 +73,30 @@ struct ElasticElement {
                ///< counts
 };
 
+/// A twist-beam axle (compound crank axle, e.g. Reimpell, Betzler, Fahrwerktechnik: Grundlagen, ch. 1): two
+/// trailing arms on body bushes at P and its mirror, joined by a cross beam that is stiff in bending and soft
+/// in torsion, with its shear centre S on the centreline. The solver's body is the LEFT half (arm and half
+/// beam); its seventh coordinate theta is the heave angle of the whole axle about the bush line (the lateral
+/// line through P). The left half's rotation about P is R = H(theta) T(a0, phi), H the rotation about y by
+/// theta and T a twist by phi about a0 = (S0 - P) / |S0 - P|; the right half is the mirror image of the left
+/// one twisted by -phi, with rotation H R^T H about its bush (before mirroring). Both wheels together
+/// (heave): phi = 0 and the axle turns about the bush line as a trailing arm; opposite wheel travel (roll):
+/// theta = 0 to first order, S stays put and each wheel turns about the line from its bush to S, as a
+/// semi-trailing arm. Single-wheel travel is half of each.
+struct TwistBeamAxes {
+  Vec3 pivot;         ///< P, the left bush, m
+  Vec3 shear_centre;  ///< S0, the cross beam's shear centre at design (y = 0), m
+};
+
 struct LinkageModel {
   LinkageType type = LinkageType::kDoubleWishbone;
   std::string label;  ///< for messages, e.g. "front double_wishbone"
   std::vector<Constraint> constraints;
   bool crank = false;       ///< a Watt's crank angle is the seventh coordinate
   bool solid_axle = false;  ///< both wheels on the body; two travel inputs
+  /// A twist beam: the body is the left half, the seventh coordinate (Pose::crank_angle) the heave angle
+  /// theta, and two travel inputs (the right wheel's from the mirrored half).
+  std::optional<TwistBeamAxes> twist_beam;
   Vec3 origin;              ///< reference point of the body pose at design, m (the left wheel centre, or the
                             ///< middle between the wheel centres of a solid axle)
   Vec3 wheel_centre;        ///< left wheel centre at design, m
@@ -88,6 +111,9 @@ struct LinkageModel {
   std::optional<Arm> lower_arm, upper_arm;
   std::optional<ElasticElement> spring, damper, bar_link;
 };
+
+/// Number of travel inputs (and of travel equations): 2 for a solid axle or a twist beam, else 1.
+int TravelInputCount(const LinkageModel& m);
 
 /// Builds the constraints of an axle's linkage from its hardpoints (left corner; a solid axle's right-hand
 /// links are the mirror images), with the wheel axis from the static camber and toe.

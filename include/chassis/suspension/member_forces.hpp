@@ -51,6 +51,7 @@ struct MemberForceCase {
 
 /// The member forces of one load case at a solved pose (usually design).
 /// @throws chassis::SolverError when the members cannot carry the load (a singular system: a locked linkage)
+///         or for a twist beam, whose member forces are not modelled
 MemberForceCase AnalyseMemberForces(const KinematicSolver& solver, const Pose& pose,
                                     const KinematicInputs& in, const WheelLoad& load);
 

@@ -44,7 +44,8 @@ struct AxleRates {
   std::optional<double> natural_frequency;        ///< Hz of the sprung corner on the ride (or wheel) rate
   double spring_roll_stiffness = 0.0;             ///< N m/rad
   double bar_roll_stiffness = 0.0;                ///< N m/rad
-  double roll_stiffness = 0.0;                    ///< N m/rad, springs and bar
+  double beam_roll_stiffness = 0.0;               ///< N m/rad of a twist beam's cross beam (given)
+  double roll_stiffness = 0.0;                    ///< N m/rad, springs, bar and beam
   std::optional<double> bar_torsional_stiffness;  ///< k_t in N m/rad
   std::optional<double> bar_motion_ratio;
   double roll_centre_height = 0.0;               ///< m above the ground at design

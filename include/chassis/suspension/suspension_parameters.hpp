@@ -34,6 +34,9 @@ enum class LinkageType {
   kSolidAxlePanhard,  ///< "solid_axle_panhard": a beam axle on two lower links, a central upper link, a
                       ///< Panhard rod
   kSolidAxleWatts,    ///< "solid_axle_watts": as the Panhard axle, with a Watt's linkage for lateral location
+  kTwistBeam,         ///< "twist_beam": two trailing arms joined by a torsionally soft cross beam (compound
+                      ///< crank axle); a trailing arm in heave, a semi-trailing arm about the axis from each
+                      ///< bush to the beam's shear centre in roll (twist_beam.hpp)
 };
 
 /// The name of a type as written in the vehicle file, e.g. "double_wishbone".
@@ -111,6 +114,9 @@ struct AxleSuspension {
   double rebound_travel = 0.08;  ///< m of wheel-centre travel down from design, (0, 0.3]
   double rack_travel = 0.0;      ///< m of rack travel each way for the steering sweep, [0, 0.2]; 0: none
   bool inboard_brakes = false;   ///< brakes on the body (torque reacted by the body, not by the upright)
+  /// twist_beam only: roll stiffness the cross beam's torsion adds to the axle, N m/rad of body roll, (0,
+  /// 1e7]; it acts as an anti-roll bar in parallel with the springs.
+  std::optional<double> beam_roll_stiffness;
 };
 
 /// The unsprung CG height of an axle: unsprung_cg_height, else the height of the wheel centre hardpoint.
