@@ -16,6 +16,20 @@ function(chassis_add_domain_tests domain)
     CHASSIS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     CHASSIS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   chassis_set_options(${target})
+  # GCC 12 reports a false -Warray-bounds inside libstdc++'s std::string::replace (the family of GCC bug 105329)
+  # once gtest.h is precompiled and inlining changes; test code only, so silenced there for GCC < 13.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-array-bounds)
+  endif()
+  # One precompiled GoogleTest header for all domain test programs (same flags, so the first one's is reused):
+  # parsing gtest.h is most of the compile time of a typical test file.
+  get_property(pch_owner GLOBAL PROPERTY CHASSIS_TEST_PCH_OWNER)
+  if(pch_owner)
+    target_precompile_headers(${target} REUSE_FROM ${pch_owner})
+  else()
+    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <cmath> <string> <vector>)
+    set_property(GLOBAL PROPERTY CHASSIS_TEST_PCH_OWNER ${target})
+  endif()
   gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS ${domain})
 endfunction()

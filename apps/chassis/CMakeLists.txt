@@ -7,7 +7,7 @@ set_target_properties(chassis_cli PROPERTIES OUTPUT_NAME chassis)
 target_include_directories(chassis_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chassis_cli PRIVATE chassis::chassis CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(chassis_cli PRIVATE CHASSIS_VERSION="${PROJECT_VERSION}")
-chassis_set_options(chassis_cli)
+chassis_set_options(chassis_cli UNINSTRUMENTED)
 # The CLI is glue over the library (options, JSON and text formatting); the numerics are in the library, built at
 # the build type's optimisation. The glue's compile time is the header-only CLI11 and nlohmann-json templates
 # instantiated in every command file: -Og and one precompiled header of those cut it about fourfold (GCC 12: 18.5 s

@@ -11,6 +11,10 @@ void AddCommonOptions(CLI::App* c, CommonArgs& args, bool vehicle_positional) {
   c->add_option("--set", args.sets,
                 "Override an input: key.path=value, e.g. --set mass.total=\"1500 kg\" (repeatable)")
       ->allow_extra_args(false);  // one assignment per --set, so a following vehicle file is not swallowed
+  AddOutputOptions(c, args);
+}
+
+void AddOutputOptions(CLI::App* c, CommonArgs& args) {
   auto* json = c->add_flag("--json", args.json, "Print one JSON object (keys carry their units)");
   auto* csv = c->add_flag("--csv", args.csv, "Print a curve as CSV (see --curve)");
   c->add_option("--curve", args.curve, "Which curve --csv prints (default: the first; see docs/cli.md)");

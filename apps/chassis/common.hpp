@@ -31,6 +31,10 @@ struct CommonArgs {
 /// vehicle file as the first positional argument.
 void AddCommonOptions(CLI::App* command, CommonArgs& args, bool vehicle_positional = true);
 
+/// The output options alone, for calculators that take no vehicle file and no --set: --json, --csv, --curve,
+/// --html, --explain and --output.
+void AddOutputOptions(CLI::App* command, CommonArgs& args);
+
 /// Loads the vehicle file named in the arguments, with the --set overrides.
 io::VehicleFile LoadVehicle(const CommonArgs& args);
 

@@ -7,6 +7,7 @@
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
+#include "comfort_stream.hpp"
 
 namespace chassis::ride {
 namespace {
@@ -194,16 +195,8 @@ FullCarSimulation SimulateFullCar(const FullCarParameters& p, const TwoTrackProf
       r.travel[i].reserve(samples);
     }
   }
-  const bool comfort = o.evaluate_comfort && o.output_rate > 100.0 / 0.45 && duration >= o.settle_time + 1.0;
-  std::optional<WeightingFilter> wk;
-  std::optional<VibrationMeter> meter;
-  if (comfort) {
-    wk.emplace(Weighting::kWk, o.output_rate);
-    VibrationOptions vo;
-    vo.settle_time = o.settle_time;
-    vo.keep_running_rms = false;
-    meter.emplace(o.output_rate, vo);
-  }
+  // ISO 2631-1 Wk comfort, streamed: no stored history needed.
+  detail::ComfortStream comfort(o.evaluate_comfort, o.output_rate, duration, o.settle_time);
 
   Model model(p, road, o);
   boost::numeric::odeint::runge_kutta4_classic<State> stepper;
@@ -241,7 +234,7 @@ FullCarSimulation SimulateFullCar(const FullCarParameters& p, const TwoTrackProf
         r.travel[i].push_back(f.compression[i]);
       }
     }
-    if (comfort) meter->Add(wk->Step(seat));
+    comfort.Add(seat);
     for (std::size_t i = 0; i < 4; ++i) {
       const bool off = o.lift_off && f.tyre[i] <= 0.0;
       if (off && !airborne[i]) ++r.lift_offs;
@@ -280,7 +273,7 @@ FullCarSimulation SimulateFullCar(const FullCarParameters& p, const TwoTrackProf
   r.tyre_dissipation = x[16];
   r.energy_change = model.Energy(x, t) - e0;
   r.energy_residual = r.road_work - r.energy_change - r.damper_dissipation - r.tyre_dissipation;
-  if (comfort) r.comfort = meter->Result(explain);
+  r.comfort = comfort.Result(explain);
   if (explain) {
     explain->Section("Full car (7 degrees of freedom) in the time domain");
     explain->Add({"Integration over the two tracks", "Boost.Odeint runge_kutta4_classic, fixed step",

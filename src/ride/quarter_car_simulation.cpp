@@ -9,6 +9,7 @@
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
+#include "comfort_stream.hpp"
 
 namespace chassis::ride {
 namespace {
@@ -222,18 +223,8 @@ void SimulateQuarterCar(const QuarterCarParameters& p, const RoadProfile& road, 
       v->reserve(samples);
     }
 
-  // The comfort evaluation streams the body acceleration through the Wk filter (ISO 2631-1), so it needs no
-  // stored history; it needs a sample rate above the filter's 100 Hz band limit (0.45 fs) and 1 s after settling.
-  const bool comfort = o.evaluate_comfort && o.output_rate > 100.0 / 0.45 && duration >= o.settle_time + 1.0;
-  std::optional<WeightingFilter> wk;
-  std::optional<VibrationMeter> meter;
-  if (comfort) {
-    wk.emplace(Weighting::kWk, o.output_rate);
-    VibrationOptions vo;
-    vo.settle_time = o.settle_time;
-    vo.keep_running_rms = false;
-    meter.emplace(o.output_rate, vo);
-  }
+  // ISO 2631-1 Wk comfort, streamed: no stored history needed.
+  detail::ComfortStream comfort(o.evaluate_comfort, o.output_rate, duration, o.settle_time);
 
   Model model(p, road, o);
   boost::numeric::odeint::runge_kutta4_classic<State> stepper;
@@ -267,7 +258,7 @@ void SimulateQuarterCar(const QuarterCarParameters& p, const RoadProfile& road, 
       r.suspension_travel.push_back(f.compression);
       r.tyre_load.push_back(f.tyre);
     }
-    if (comfort) meter->Add(wk->Step(f.body_acceleration));
+    comfort.Add(f.body_acceleration);
     const bool off = o.lift_off && f.tyre <= 0.0;
     if (off && !airborne) ++r.lift_offs;
     airborne = off;
@@ -294,7 +285,7 @@ void SimulateQuarterCar(const QuarterCarParameters& p, const RoadProfile& road, 
   r.tyre_dissipation = x[6];
   r.energy_change = model.Energy(x, t) - e0;
   r.energy_residual = r.road_work - r.energy_change - r.damper_dissipation - r.tyre_dissipation;
-  if (comfort) r.comfort = meter->Result(explain);
+  r.comfort = comfort.Result(explain);
 
   if (explain) {
     explain->Section("Quarter car in the time domain");

@@ -10,6 +10,13 @@ target_compile_definitions(chassis_cli_tests PRIVATE
   CHASSIS_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CHASSIS_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 add_dependencies(chassis_cli_tests chassis_cli)
-chassis_set_options(chassis_cli_tests)
+# The end-to-end tests are glue (run a process, parse its JSON): not instrumented themselves, they run the
+# executable whose library is (see chassis_set_options).
+chassis_set_options(chassis_cli_tests UNINSTRUMENTED)
+target_precompile_headers(chassis_cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string>)
+# The GCC 12 false -Warray-bounds in std::string (see tests/CMakeLists.txt).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(chassis_cli_tests PRIVATE -Wno-array-bounds)
+endif()
 gtest_discover_tests(chassis_cli_tests DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                      PROPERTIES LABELS cli)

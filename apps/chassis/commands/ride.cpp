@@ -11,18 +11,6 @@
 namespace chassis::cli {
 namespace ride_cli {
 
-void AddOutputOptions(CLI::App* c, CommonArgs& args) {
-  auto* json = c->add_flag("--json", args.json, "Print one JSON object (keys carry their units)");
-  auto* csv = c->add_flag("--csv", args.csv, "Print a curve as CSV (see --curve)");
-  c->add_option("--curve", args.curve, "Which curve --csv prints (default: the first; see docs/cli.md)");
-  auto* html = c->add_option("--html", args.html, "Write an HTML report with plots to FILE");
-  json->excludes(csv)->excludes(html);
-  csv->excludes(html);
-  c->add_flag("--explain", args.explain,
-              "Show the calculation as a worked example: equations, numbers substituted, results");
-  c->add_option("-o,--output", args.output, "Write the output to FILE (atomically) instead of stdout");
-}
-
 double Positive(const std::string& option, const std::string& text, units::Dimension d) {
   const double v = ParseOption(option, text, d);
   if (!(v > 0.0) || !std::isfinite(v)) throw InputError(option + " " + text + ": must be > 0");

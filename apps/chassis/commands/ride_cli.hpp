@@ -17,10 +17,6 @@ class App;
 
 namespace chassis::cli::ride_cli {
 
-/// The output options of CommonArgs without the vehicle file or --set (the calculators take no vehicle):
-/// --json, --csv, --curve, --html, --explain, -o.
-void AddOutputOptions(CLI::App* command, CommonArgs& args);
-
 /// Parses a quantity that must be > 0, naming the option: "--spring -22 kN/m: must be > 0".
 double Positive(const std::string& option, const std::string& text, units::Dimension d);
 
