@@ -12,6 +12,9 @@ function(chassis_set_options target)
     target_compile_options(${target} PRIVATE -Wno-restrict -Wno-stringop-overflow)
   endif()
   if(CHASSIS_SANITIZE)
+    # GCC 12's flow-sensitive warnings report false positives on the instrumented -O1 code (e.g. -Wmaybe-uninitialized
+    # inside std::optional::emplace); the release build keeps them as errors, so they are only relaxed here.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-array-bounds)
     if(NOT arg_UNINSTRUMENTED)
       target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                                -fno-omit-frame-pointer)
