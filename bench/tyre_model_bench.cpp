@@ -1,7 +1,8 @@
-// Speed of the steady-state tyre models, one core. The headline is combined-slip Magic Formula evaluations per
-// second (items_per_second) on the MF 6.1 sample file: every force and moment (Fx, Fy, Mz, Mx, My) at random
-// points (seeded) over 2-8 kN, |kappa| < 0.3, |alpha| < 0.3 rad, with and without camber. Goal: 5 million/s with
-// the batch evaluation.
+// Speed of the steady-state tyre models, one core. The headline is combined-slip Magic Formula evaluations
+// per second (items_per_second) on the MF 6.1 sample file: every force and moment (Fx, Fy, Mz, Mx, My) at
+// random points (seeded) over 2-8 kN, |kappa| < 0.3, |alpha| < 0.3 rad, with and without camber. Goal: 5
+// million/s with the batch evaluation. The label of a Magic Formula batch names the instruction set its
+// kernel ran with (MagicFormulaBatchInstructionSet: avx512, avx2 or baseline).
 //   ./build/bench/chassis_tyre_model_bench --benchmark_min_time=1
 
 #include <benchmark/benchmark.h>
@@ -50,6 +51,8 @@ void BatchBench(benchmark::State& state, const TyreModel& model, bool camber) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
+  if (dynamic_cast<const MagicFormula*>(&model) != nullptr)
+    state.SetLabel(std::string(MagicFormulaBatchInstructionSet()));
 }
 
 void BM_MagicFormula61_Combined_Batch(benchmark::State& state) {
@@ -63,8 +66,8 @@ void BM_MagicFormula61_Combined_Single(benchmark::State& state) {
   const bool camber = state.range(0) != 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < kPoints; ++i) {
-      benchmark::DoNotOptimize(
-          mf.Evaluate({points.fz[i], points.kappa[i], points.alpha[i], camber ? points.gamma[i] : 0.0, 0.0, 0.0}));
+      benchmark::DoNotOptimize(mf.Evaluate(
+          {points.fz[i], points.kappa[i], points.alpha[i], camber ? points.gamma[i] : 0.0, 0.0, 0.0}));
     }
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));

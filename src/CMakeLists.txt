@@ -7,6 +7,18 @@ foreach(domain IN LISTS CHASSIS_DOMAINS)
   list(APPEND CHASSIS_SOURCES ${domain_sources})
 endforeach()
 
+# The AVX2 and AVX-512 copies of the Magic Formula batch kernel (src/tyre/kernel_isa.hpp): x86-64 with GCC or
+# clang only, where the kernel chooses one at run time by the processor. No contraction, so that they give the
+# baseline copy's bits.
+set(avx2_kernel ${CMAKE_CURRENT_SOURCE_DIR}/tyre/magic_formula_kernel_avx2.cpp)
+set(avx512_kernel ${CMAKE_CURRENT_SOURCE_DIR}/tyre/magic_formula_kernel_avx512.cpp)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${avx2_kernel} PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  set_source_files_properties(${avx512_kernel} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-ffp-contract=off")
+else()
+  list(REMOVE_ITEM CHASSIS_SOURCES ${avx2_kernel} ${avx512_kernel})
+endif()
+
 add_library(chassis STATIC ${CHASSIS_SOURCES})
 add_library(chassis::chassis ALIAS chassis)
 set_target_properties(chassis PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,42 +1,47 @@
 #pragma once
-// Internal: atan, sin, cos and tan within a few ulp of the C library's, written once for a scalar (double) and for
-// a vector of doubles (lanes.hpp), without branches or table look-ups, so that the points of the batch kernel
-// are computed with vector instructions. The C library's routines are calls the vectoriser cannot look into, and the
-// combined-slip Magic Formula makes about forty of them per point. The scalar and vector forms perform the same
-// IEEE operations in the same order, so they give the same bits. tests/tyre/fast_math_test.cpp checks them
-// against <cmath> over wide argument ranges.
+// Internal: atan, sin, cos, tan, exp and log within a few ulp of the C library's, written once for a scalar
+// (double) and for a vector of doubles (lanes.hpp), without branches or table look-ups, so that the points of
+// the batch kernel are computed with vector instructions. The C library's routines are calls the vectoriser
+// cannot look into, and the combined-slip Magic Formula makes about forty-five of them per point. The scalar and
+// vector forms perform the same IEEE operations in the same order, so they give the same bits.
+// tests/tyre/fast_math_test.cpp checks them against <cmath> over wide argument ranges.
 //
-// atan: atan(-x) = -atan(x); then |x| goes to the nearest of the centres tan(k pi/16), k = 0..7 (chosen by masks,
-// not an index), or past the last to pi/2 - atan(1/|x|), which leaves |u| <= tan(pi/32) for the odd Taylor series
-// to u^17; one division. The constants are tan(k pi/16), tan((k + 1/2) pi/16) and k pi/16 rounded to double.
-// sin, cos, tan: x = k pi/2 + r with k the nearest integer to 2x/pi (rounded by adding 1.5 2^52, whose low bits
-// then hold k mod 4) and r computed with pi/2 split in a 33-bit head (k times it is exact for |k| < 2^20) and a
-// tail; then the Taylor series of sin r to r^15 and cos r to r^16 on |r| <= pi/4 (remainders below 5e-17 and
-// 3e-18), and the quadrant k mod 4. The reduction is accurate for |x| < 1e5; beyond it, and for NaN, the callers
-// use the C library.
+// atan: atan(-x) = -atan(x); then |x| goes to the nearest of the centres tan(k pi/16), k = 0..7 (chosen by
+// masks, not an index), or past the last to pi/2 - atan(1/|x|), which leaves |u| <= tan(pi/32) for the odd
+// Taylor series to u^17; one division. The constants are tan(k pi/16), tan((k + 1/2) pi/16) and k pi/16
+// rounded to double. sin, cos, tan: x = k pi/2 + r with k the nearest integer to 2x/pi (rounded by adding 1.5
+// 2^52, whose low bits then hold k mod 4) and r computed with pi/2 split in a 33-bit head (k times it is
+// exact for |k| < 2^20) and a tail; then the Taylor series of sin r to r^15 and cos r to r^16 on |r| <= pi/4
+// (remainders below 5e-17 and 3e-18), and the quadrant k mod 4. The reduction is accurate for |x| < 1e5;
+// beyond it, and for NaN, the callers use the C library. exp and log: see FastExpReduced and FastLogReduced.
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
+#include "kernel_isa.hpp"
+
 namespace chassis::tyre::detail {
+inline namespace CHASSIS_KERNEL_ISA {
 
 inline constexpr double kHalfPi = 1.5707963267948966;
 inline constexpr double kHalfPiHead = 1.5707963267341256;     // pi/2 to 33 significant bits (0x1.921fb544p+0)
 inline constexpr double kHalfPiTail = 6.077100506506192e-11;  // pi/2 - head, to double precision
 inline constexpr double kTwoOverPi = 0.6366197723675814;
 inline constexpr double kRoundingShift = 6755399441055744.0;  // 1.5 2^52
-inline constexpr double kFastTrigLimit = 1e5;                 // |x| below which the reduced forms are accurate
+inline constexpr double kFastTrigLimit = 1e5;  // |x| below which the reduced forms are accurate
 inline constexpr std::int64_t kSignBit = INT64_MIN;
 inline constexpr std::int64_t kMagnitudeBits = INT64_MAX;
 
-/// Bit-level access for a floating type: its integer twin, and masks (all ones or zero) from comparisons.
+/// Bit-level access for a floating type: its integer twin (signed and unsigned), and masks (all ones or zero)
+/// from comparisons.
 template <class F>
 struct FloatTraits;
 
 template <>
 struct FloatTraits<double> {
   using Int = std::int64_t;
+  using UInt = std::uint64_t;
   static Int Bits(double x) { return std::bit_cast<Int>(x); }
   static double FromBits(Int i) { return std::bit_cast<double>(i); }
   static Int Mask(bool condition) { return -static_cast<Int>(condition); }
@@ -53,13 +58,19 @@ inline F Select(const F& a, const F& b, const I& mask) {
 // atan(k pi/16) = k pi/16 at the centres c_k = tan(k pi/16); a point goes to the centre of its sixteenth of a
 // quarter turn, found by comparing with the boundaries tan((k + 1/2) pi/16).
 inline constexpr double kAtanCentres[8] = {0.0, 0.198912367379658, 0.41421356237309503, 0.6681786379192989,
-                                           1.0, 1.496605762665489, 2.414213562373095, 5.027339492125848};
+                                           1.0, 1.496605762665489, 2.414213562373095,   5.027339492125848};
 inline constexpr double kAtanBounds[8] = {0.09849140335716425, 0.3033466836073424, 0.5345111359507917,
                                           0.8206787908286604,  1.2185035255879764, 1.8708684117893895,
                                           3.2965582089383205,  10.15317038760886};
-inline constexpr double kAtanOffsets[9] = {0.0, 0.19634954084936207, 0.39269908169872414, 0.5890486225480862,
-                                           0.7853981633974483, 0.9817477042468103, 1.1780972450961724,
-                                           1.3744467859455345, 1.5707963267948966};
+inline constexpr double kAtanOffsets[9] = {0.0,
+                                           0.19634954084936207,
+                                           0.39269908169872414,
+                                           0.5890486225480862,
+                                           0.7853981633974483,
+                                           0.9817477042468103,
+                                           1.1780972450961724,
+                                           1.3744467859455345,
+                                           1.5707963267948966};
 
 template <class F>
 inline F FastAtanT(const F& x) {
@@ -83,7 +94,8 @@ inline F FastAtanT(const F& x) {
               (-1.0 / 3.0 +
                w * (1.0 / 5.0 +
                     w * (-1.0 / 7.0 +
-                         w * (1.0 / 9.0 + w * (-1.0 / 11.0 + w * (1.0 / 13.0 + w * (-1.0 / 15.0 + w * (1.0 / 17.0))))))));
+                         w * (1.0 / 9.0 +
+                              w * (-1.0 / 11.0 + w * (1.0 / 13.0 + w * (-1.0 / 15.0 + w * (1.0 / 17.0))))))));
   const F magnitude = offset + series;
   return T::FromBits((T::Bits(magnitude) & kMagnitudeBits) | (T::Bits(x) & kSignBit));
 }
@@ -96,19 +108,20 @@ inline F SinKernel(const F& r) {  // sin r, |r| <= pi/4 (+ rounding)
                   r2 * (1.0 / 120.0 +
                         r2 * (-1.0 / 5040.0 +
                               r2 * (1.0 / 362880.0 +
-                                    r2 * (-1.0 / 39916800.0 + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0)))))));
+                                    r2 * (-1.0 / 39916800.0 +
+                                          r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0)))))));
 }
 
 template <class F>
 inline F CosKernel(const F& r) {  // cos r, |r| <= pi/4 (+ rounding)
   const F r2 = r * r;
   return 1.0 +
-         r2 * (-0.5 +
-               r2 * (1.0 / 24.0 +
-                     r2 * (-1.0 / 720.0 +
-                           r2 * (1.0 / 40320.0 +
-                                 r2 * (-1.0 / 3628800.0 +
-                                       r2 * (1.0 / 479001600.0 + r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0))))))));
+         r2 * (-0.5 + r2 * (1.0 / 24.0 +
+                            r2 * (-1.0 / 720.0 + r2 * (1.0 / 40320.0 +
+                                                       r2 * (-1.0 / 3628800.0 +
+                                                             r2 * (1.0 / 479001600.0 +
+                                                                   r2 * (-1.0 / 87178291200.0 +
+                                                                         r2 * (1.0 / 20922789888000.0))))))));
 }
 
 // x = k pi/2 + r: returns r and sets `quadrant` to k mod 4 (as integer bits).
@@ -148,12 +161,91 @@ inline F FastTanReduced(const F& x) {
   const F s = SinKernel(r), c = CosKernel(r);
   return SelectNegate(s, c, q, q) / Select(c, s, decltype(q)(0 - (q & 1)));  // s / c, or -c / s
 }
+// tan x and cos x from one reduction: the results of FastTanReduced and FastCosReduced, bit for bit.
+template <class F>
+inline void FastTanCosReduced(const F& x, F& tan_x, F& cos_x) {
+  typename FloatTraits<F>::Int q;
+  const F r = ReduceQuarterTurns(x, q);
+  const F s = SinKernel(r), c = CosKernel(r);
+  tan_x = SelectNegate(s, c, q, q) / Select(c, s, decltype(q)(0 - (q & 1)));
+  cos_x = SelectNegate(c, s, q, (q + 1) >> 1);
+}
 
-inline bool FastTrigInRange(double x) { return std::fabs(x) < kFastTrigLimit; }  // false for NaN too
+// exp: x = k ln2 + r with k the nearest integer to x/ln2 (the rounding shift again: the low bits of the
+// shifted value are 2^51 + k) and r computed with ln2 split in a head whose multiples by |k| < 2^11 are exact
+// and a tail; e^r by its Taylor series to r^13 on |r| <= ln2/2 (remainder below 4e-18), times 2^k put in the
+// exponent bits. For |x| < kFastExpLimit, where 2^k is a normal number; beyond it, and for NaN, the callers
+// use the C library.
+inline constexpr double kLn2Head = 6.93147180369123816490e-01;  // ln 2 to 32 significant bits
+inline constexpr double kLn2Tail = 1.90821492927058770002e-10;  // ln 2 - head
+inline constexpr double kInvLn2 = 1.4426950408889634;
+inline constexpr double kFastExpLimit = 708.0;
+inline constexpr std::int64_t kExponentBias = 1023;
+inline constexpr double kExpSeries[14] = {
+    1.0,        1.0,         1.0 / 2,      1.0 / 6,       1.0 / 24,       1.0 / 120,       1.0 / 720,
+    1.0 / 5040, 1.0 / 40320, 1.0 / 362880, 1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600, 1.0 / 6227020800};
+
+// c[0] + x (c[1] + x (c[2] + ...)).
+template <class F, int N>
+inline F Horner(const F& x, const double (&c)[N]) {
+  F r = FloatTraits<F>::Splat(c[N - 1]);
+  for (int i = N - 2; i >= 0; --i) r = c[i] + x * r;
+  return r;
+}
+
+template <class F>
+inline F FastExpReduced(const F& x) {
+  using T = FloatTraits<F>;
+  const F shifted = x * kInvLn2 + kRoundingShift;
+  const auto k_int = T::Bits(shifted) - T::Bits(T::Splat(kRoundingShift));
+  const F k = shifted - kRoundingShift;
+  const F r = (x - k * kLn2Head) - k * kLn2Tail;
+  const F series = Horner(r, kExpSeries);
+  return series * T::FromBits((k_int + kExponentBias) << 52);
+}
+
+// log: x = 2^e m with m in [sqrt(1/2), sqrt 2) taken from the bits; log m = 2 atanh(s), s = (m - 1)/(m + 1),
+// |s| <= 0.1716, by its odd series to s^25 (remainder below 1e-18 of the result); log x = e ln2 + log m with
+// the head and tail of ln 2. For positive normal x below infinity; otherwise the callers use the C library.
+inline constexpr double kSqrtTwo = 1.4142135623730951;
+inline constexpr double kTwoTo52 = 4503599627370496.0;
+inline constexpr std::int64_t kMantissaBits = 0x000fffffffffffff;
+inline constexpr std::int64_t kOneBits = 0x3ff0000000000000;  // the bits of 1.0
+inline constexpr double kAtanhSeries[12] = {1.0 / 3,  1.0 / 5,  1.0 / 7,  1.0 / 9,  1.0 / 11, 1.0 / 13,
+                                            1.0 / 15, 1.0 / 17, 1.0 / 19, 1.0 / 21, 1.0 / 23, 1.0 / 25};
+
+template <class F>
+inline F FastLogReduced(const F& x) {
+  using T = FloatTraits<F>;
+  const auto bits = T::Bits(x);
+  // The biased exponent as a double, exactly: its integer in the low bits of 2^52 (x > 0, so no sign bit).
+  const auto biased = std::bit_cast<decltype(bits)>(std::bit_cast<typename T::UInt>(bits) >> 52);
+  F e = T::FromBits(biased | T::Bits(T::Splat(kTwoTo52))) - (kTwoTo52 + static_cast<double>(kExponentBias));
+  F m = T::FromBits((bits & kMantissaBits) | kOneBits);  // in [1, 2)
+  const auto high = T::Mask(m > kSqrtTwo);
+  m = Select(m, m * 0.5, high);
+  e = Select(e, e + 1.0, high);
+  const F s = (m - 1.0) / (m + 1.0);
+  const F w = s * s;
+  const F series = 2.0 * s + 2.0 * s * (w * Horner(w, kAtanhSeries));
+  return e * kLn2Head + (series + e * kLn2Tail);
+}
+
+inline constexpr double kFastLogMin = 2.2250738585072014e-308;  // the least normal number
+inline constexpr double kFastLogMax = 1.7976931348623157e308;   // the greatest finite one
+
+// Whether x is inside the range of the reduced forms, lo < x < hi (false for NaN).
+inline bool FastExpInRange(double x) { return x > -kFastExpLimit && x < kFastExpLimit; }
+inline bool FastLogInRange(double x) { return x > kFastLogMin && x < kFastLogMax; }
+
+inline bool FastTrigInRange(double x) { return x > -kFastTrigLimit && x < kFastTrigLimit; }
 
 inline double FastAtan(double x) { return FastAtanT(x); }
 inline double FastSin(double x) { return FastTrigInRange(x) ? FastSinReduced(x) : std::sin(x); }
 inline double FastCos(double x) { return FastTrigInRange(x) ? FastCosReduced(x) : std::cos(x); }
 inline double FastTan(double x) { return FastTrigInRange(x) ? FastTanReduced(x) : std::tan(x); }
+inline double FastExp(double x) { return FastExpInRange(x) ? FastExpReduced(x) : std::exp(x); }
+inline double FastLog(double x) { return FastLogInRange(x) ? FastLogReduced(x) : std::log(x); }
 
+}  // namespace CHASSIS_KERNEL_ISA
 }  // namespace chassis::tyre::detail

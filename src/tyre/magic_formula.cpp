@@ -11,8 +11,8 @@
 namespace chassis::tyre {
 namespace {
 
-// The point in the file's frame, with defaults resolved and limited to the ranges of the fit. Mirroring negates
-// the slip angle and the inclination (the forces are negated back by Unmirror).
+// The point in the file's frame, with defaults resolved and limited to the ranges of the fit. Mirroring
+// negates the slip angle and the inclination (the forces are negated back by Unmirror).
 detail::MfPoint Prepare(const MagicFormulaParams& p, const TyreInput& in, bool mirrored, bool limit,
                         std::uint8_t& limited) {
   detail::MfPoint x{in.fz, in.kappa, in.alpha, in.gamma, in.vx, in.pressure};
@@ -52,14 +52,16 @@ inline void Unmirror(TyreForces& f) {
 }
 
 // Sets the coefficients that the file's version does not use to their neutral values, so that one set of
-// equations serves both versions (for example PPX1..PPX4 of MF 6.1 in an MF 5.2 evaluation, or LGAY of MF 5.2 in
-// an MF 6.1 one).
+// equations serves both versions (for example PPX1..PPX4 of MF 6.1 in an MF 5.2 evaluation, or LGAY of MF 5.2
+// in an MF 6.1 one).
 void Neutralise(MagicFormulaParams& p) {
   const std::uint8_t used_by =
       p.version == MagicFormulaVersion::kMF52 ? detail::kUsedBy52 : detail::kUsedBy6x;
   for (const detail::ParamSpec& spec : detail::ParamTable()) {
     if (spec.field == nullptr || spec.versions == detail::kUnused || (spec.versions & used_by) != 0) continue;
-    if (spec.default_value == -MagicFormulaParams::kUnlimited || spec.default_value == MagicFormulaParams::kUnlimited) continue;
+    if (spec.default_value == -MagicFormulaParams::kUnlimited ||
+        spec.default_value == MagicFormulaParams::kUnlimited)
+      continue;
     p.*(spec.field) = spec.default_value;
   }
   if (p.version == MagicFormulaVersion::kMF52) p.nompres = 0.0;  // MF 5.2 has no pressure dependence
@@ -127,32 +129,48 @@ void MagicFormula::EvaluateBatch(const TyreInputBatch& in, TyreForcesBatch& out)
     out.trail[i] = f.trail;
     out.limited[i] = f.limited;
   };
-  // Groups of kLanes points go through the lockstep kernel; a point off the ground rides along at the nominal
-  // load and is zeroed afterwards, as Evaluate zeroes it. The tail goes point by point.
+  // Groups of kLanes points go through the lockstep kernel, as columns in and out; a point off the ground
+  // rides along at the nominal load and is zeroed afterwards, as Evaluate zeroes it. The tail goes point by
+  // point.
   constexpr std::size_t lanes = detail::kLanes;
+  const double mirror = mirrored_ ? -1.0 : 1.0;  // x * -1 is -x, bit for bit
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
-    detail::MfPoint x[lanes];
-    std::uint8_t limited[lanes];
-    bool on_ground[lanes];
+    detail::MfLanePoints x;
+    bool all_on_ground = true;
     for (std::size_t l = 0; l < lanes; ++l) {
       const TyreInput point = TyreBatchPoint(in, i + l);
       // x * 0 is NaN exactly when x is not finite: one test for the six inputs, the message only on failure.
-      if (!std::isfinite(point.fz * 0.0 + point.kappa * 0.0 + point.alpha * 0.0 + point.gamma * 0.0 + point.vx * 0.0 +
-                         point.pressure * 0.0)) {
+      if (!std::isfinite(point.fz * 0.0 + point.kappa * 0.0 + point.alpha * 0.0 + point.gamma * 0.0 +
+                         point.vx * 0.0 + point.pressure * 0.0)) {
         CheckTyreInput(point);
       }
-      x[l] = Prepare(p_, point, mirrored_, options_.limit_inputs, limited[l]);
-      on_ground[l] = x[l].fz > 0.0;
-      if (!on_ground[l]) x[l].fz = p_.fnomin;
+      const detail::MfPoint q = Prepare(p_, point, mirrored_, options_.limit_inputs, out.limited[i + l]);
+      all_on_ground = all_on_ground && q.fz > 0.0;
+      x.fz[l] = q.fz > 0.0 ? q.fz : p_.fnomin;
+      x.kappa[l] = q.kappa, x.alpha[l] = q.alpha, x.gamma[l] = q.gamma, x.vx[l] = q.vx,
+      x.pressure[l] = q.pressure;
     }
-    TyreForces f[lanes];
+    detail::MfLaneForces f;
     detail::MagicFormulaKernelLanes(p_, x, options_.combined_slip, f);
     for (std::size_t l = 0; l < lanes; ++l) {
-      if (!on_ground[l]) f[l] = TyreForces{};
-      f[l].limited = limited[l];
-      if (mirrored_) Unmirror(f[l]);
-      store(i + l, f[l]);
+      out.fx[i + l] = f.fx[l];
+      out.fy[i + l] = f.fy[l] * mirror;
+      out.fz[i + l] = f.fz[l];
+      out.mx[i + l] = f.mx[l] * mirror;
+      out.my[i + l] = f.my[l];
+      out.mz[i + l] = f.mz[l] * mirror;
+      out.mux[i + l] = f.mux[l];
+      out.muy[i + l] = f.muy[l];
+      out.trail[i + l] = f.trail[l];
+    }
+    if (!all_on_ground) {
+      for (std::size_t l = 0; l < lanes; ++l) {
+        if (TyreBatchPoint(in, i + l).fz > 0.0) continue;
+        const std::uint8_t limited = out.limited[i + l];
+        store(i + l, TyreForces{});
+        out.limited[i + l] = limited;
+      }
     }
   }
   for (; i < n; ++i) store(i, Evaluate(TyreBatchPoint(in, i)));
@@ -165,21 +183,21 @@ std::vector<std::string> MagicFormula::LimitWarnings(const TyreInput& in) const 
   // The limited values back in the caller's frame, to compare with what was asked.
   const double sign = mirrored_ ? -1.0 : 1.0;
   std::vector<std::string> out;
-  const auto add = [&](std::uint8_t bit, const char* what, const char* keys, double asked, double used, double lo,
-                       double hi, const char* unit) {
+  const auto add = [&](std::uint8_t bit, const char* what, const char* keys, double asked, double used,
+                       double lo, double hi, const char* unit) {
     if ((limited & bit) == 0) return;
-    out.push_back(std::string(what) + " " + text::FormatNumber(asked) + unit + " is outside [" + keys + "] = [" +
-                  text::FormatNumber(lo) + ", " + text::FormatNumber(hi) + "]" + unit + " of " + p_.source +
-                  "; evaluated at " + text::FormatNumber(used) + unit);
+    out.push_back(std::string(what) + " " + text::FormatNumber(asked) + unit + " is outside [" + keys +
+                  "] = [" + text::FormatNumber(lo) + ", " + text::FormatNumber(hi) + "]" + unit + " of " +
+                  p_.source + "; evaluated at " + text::FormatNumber(used) + unit);
   };
   add(kLimitedLoad, "vertical load", "FZMIN, FZMAX", in.fz, x.fz, p_.fzmin, p_.fzmax, " N");
   add(kLimitedKappa, "longitudinal slip", "KPUMIN, KPUMAX", in.kappa, x.kappa, p_.kpumin, p_.kpumax, "");
-  add(kLimitedAlpha, "slip angle", "ALPMIN, ALPMAX", in.alpha, sign * x.alpha, sign * (mirrored_ ? p_.alpmax : p_.alpmin),
-      sign * (mirrored_ ? p_.alpmin : p_.alpmax), " rad");
+  add(kLimitedAlpha, "slip angle", "ALPMIN, ALPMAX", in.alpha, sign * x.alpha,
+      sign * (mirrored_ ? p_.alpmax : p_.alpmin), sign * (mirrored_ ? p_.alpmin : p_.alpmax), " rad");
   add(kLimitedGamma, "inclination angle", "CAMMIN, CAMMAX", in.gamma, sign * x.gamma,
       sign * (mirrored_ ? p_.cammax : p_.cammin), sign * (mirrored_ ? p_.cammin : p_.cammax), " rad");
-  add(kLimitedPressure, "inflation pressure", "PRESMIN, PRESMAX", in.pressure > 0.0 ? in.pressure : p_.inflpres,
-      x.pressure, p_.presmin, p_.presmax, " Pa");
+  add(kLimitedPressure, "inflation pressure", "PRESMIN, PRESMAX",
+      in.pressure > 0.0 ? in.pressure : p_.inflpres, x.pressure, p_.presmin, p_.presmax, " Pa");
   return out;
 }
 

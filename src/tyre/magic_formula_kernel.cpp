@@ -1,294 +1,12 @@
-// The steady-state Magic Formula, equation by equation. Equation numbers (4.Exx) are those of Pacejka, Tire and
-// Vehicle Dynamics, 3rd ed. (2012), section 4.3.2; (Bnn) are Besselink, Schmeitz and Pacejka (2010), appendix.
-// Turn slip is not modelled: every zeta factor is 1. Where MF 5.2 differs from 6.1 the 5.2 form is given beside it.
-// docs/background/magic-formula.md explains each choice.
-//
-// The equations are written once for a number type T: double (one point) or Lanes (four points in lockstep,
-// lanes.hpp). Coefficients of the file are doubles; quantities of the operating point are T.
+// The single-point kernel and the baseline copy of the lockstep kernel (magic_formula_equations.hpp), and the
+// choice between the baseline and the AVX2 copy (magic_formula_kernel_avx2.cpp) at run time.
 
 #include "magic_formula_kernel.hpp"
 
-#include <type_traits>
+#include "magic_formula_equations.hpp"
 
-#include "chassis/core/constants.hpp"
-#include "lanes.hpp"
-
-namespace chassis::tyre::detail {
-namespace {
-
-using P = MagicFormulaParams;
-
-// x + epsilon sgn(x): a denominator kept from zero.
-template <class T>
-T Guard(const T& x) {
-  return x + kEpsilon * Sign(x);
-}
-
-// The Magic Formula sine and cosine curves, D sin|cos(C atan(Bx - E(Bx - atan(Bx)))) (4.E9, 4.E33).
-template <class T, class C, class D>
-T SineCurve(const T& b, const C& c, const D& d, const T& e, const T& x) {
-  const T bx = b * x;
-  return d * Sin(c * Atan(bx - e * (bx - Atan(bx))));
-}
-template <class T, class C, class D>
-T CosineCurve(const T& b, const C& c, const D& d, const T& e, const T& x) {
-  const T bx = b * x;
-  return d * Cos(c * Atan(bx - e * (bx - Atan(bx))));
-}
-
-// cos(atan(u)) = 1 / sqrt(1 + u^2), exactly, without the two transcendental calls.
-template <class T>
-T CosAtan(const T& u) {
-  return 1.0 / Sqrt(1.0 + u * u);
-}
-
-// What every part of the model shares at one point.
-template <class T>
-struct Common {
-  bool mf52;
-  double fz0p;
-  T fz, dfz, dpi, sgn_vx, alpha_star, cos_alpha, kappa;
-  T gamma;                      // gamma as given (Mx, My)
-  T gx, gy, gz;                 // camber as Fx, Fy and Mz take it: sin(gamma) (4.E4), or gamma LGAX|Y|Z in MF 5.2
-  T lmux_star, lmuy_star;       // friction scaling with slip speed (4.E7)
-  T lmux_prime, lmuy_prime;     // digressive friction scaling (4.E8); MF 5.2 has none
-};
-
-// Pure longitudinal slip, 4.E9-4.E18.
-template <class T>
-struct Longitudinal {
-  T shx, kappa_x, mux, dx, ex, kxk, bx, svx, fx0;
-  double cx;
-};
-
-template <class T>
-Longitudinal<T> PureLongitudinal(const P& p, const Common<T>& c) {
-  Longitudinal<T> l;
-  l.shx = (p.phx1 + p.phx2 * c.dfz) * p.lhx;                                                         // 4.E17
-  l.kappa_x = c.kappa + l.shx;                                                                       // 4.E10
-  l.cx = p.pcx1 * p.lcx;                                                                             // 4.E11
-  l.mux = (p.pdx1 + p.pdx2 * c.dfz) * (1.0 + p.ppx3 * c.dpi + p.ppx4 * c.dpi * c.dpi) *
-          (1.0 - p.pdx3 * c.gx * c.gx) * c.lmux_star;                                                // 4.E13
-  l.dx = l.mux * c.fz;                                                                               // 4.E12
-  l.ex = MinOne((p.pex1 + p.pex2 * c.dfz + p.pex3 * c.dfz * c.dfz) * (1.0 - p.pex4 * Sign(l.kappa_x)) * p.lex);  // 4.E14
-  l.kxk = c.fz * (p.pkx1 + p.pkx2 * c.dfz) * Exp(p.pkx3 * c.dfz) *
-          (1.0 + p.ppx1 * c.dpi + p.ppx2 * c.dpi * c.dpi) * p.lkx;                                   // 4.E15
-  l.bx = l.kxk / Guard(l.cx * l.dx);                                                                 // 4.E16
-  l.svx = c.fz * (p.pvx1 + p.pvx2 * c.dfz) * p.lvx * c.lmux_prime;                                   // 4.E18
-  l.fx0 = SineCurve(l.bx, l.cx, l.dx, l.ex, l.kappa_x) + l.svx;                                      // 4.E9
-  return l;
-}
-
-// Pure side slip, 4.E19-4.E30, at camber gy (the lateral camber of Common, or 0 for Fy' of the aligning moment).
-template <class T>
-struct Lateral {
-  T kya, kyg0, shy, svy, alpha_y, muy, dy, ey, by, fy0;
-  double cy;
-};
-
-template <class T>
-Lateral<T> PureLateral(const P& p, const Common<T>& c, const T& gy) {
-  Lateral<T> y;
-  const T gy2 = gy * gy;
-  if (c.mf52) {
-    // MF 5.2: the camber shifts the curve through PHY3 and PVY3/PVY4 (Pacejka 2006, 4.E19-4.E30 of 2nd ed.).
-    y.kya = p.pky1 * c.fz0p * Sin(2.0 * Atan(c.fz / (p.pky2 * c.fz0p))) * (1.0 - p.pky3 * Abs(gy)) * p.lky;
-    y.kyg0 = (p.phy3 * y.kya + c.fz * (p.pvy3 + p.pvy4 * c.dfz) * c.lmuy_prime) * p.lgay;  // dFy/dgamma at no slip
-    y.shy = (p.phy1 + p.phy2 * c.dfz) * p.lhy + p.phy3 * gy;
-    y.svy = c.fz * ((p.pvy1 + p.pvy2 * c.dfz) * p.lvy + (p.pvy3 + p.pvy4 * c.dfz) * gy) * c.lmuy_prime;
-  } else {
-    y.kya = p.pky1 * c.fz0p * (1.0 + p.ppy1 * c.dpi) * (1.0 - p.pky3 * Abs(gy)) *
-            Sin(p.pky4 * Atan((c.fz / c.fz0p) / ((p.pky2 + p.pky5 * gy2) * (1.0 + p.ppy2 * c.dpi)))) * p.lky;  // 4.E25
-    y.kyg0 = c.fz * (p.pky6 + p.pky7 * c.dfz) * (1.0 + p.ppy5 * c.dpi) * p.lkyc;                     // 4.E30
-    const T svyg = c.fz * (p.pvy3 + p.pvy4 * c.dfz) * gy * p.lkyc * c.lmuy_prime;                    // 4.E28
-    y.svy = c.fz * (p.pvy1 + p.pvy2 * c.dfz) * p.lvy * c.lmuy_prime + svyg;                          // 4.E29
-    y.shy = (p.phy1 + p.phy2 * c.dfz) * p.lhy + (y.kyg0 * gy - svyg) / Guard(y.kya);                 // 4.E27
-  }
-  y.alpha_y = c.alpha_star + y.shy;                                                                  // 4.E20
-  y.cy = p.pcy1 * p.lcy;                                                                             // 4.E21
-  y.muy = (p.pdy1 + p.pdy2 * c.dfz) * (1.0 + p.ppy3 * c.dpi + p.ppy4 * c.dpi * c.dpi) * (1.0 - p.pdy3 * gy2) *
-          c.lmuy_star;                                                                               // 4.E23
-  y.dy = y.muy * c.fz;                                                                               // 4.E22
-  y.ey = MinOne((p.pey1 + p.pey2 * c.dfz) * (1.0 + p.pey5 * gy2 - (p.pey3 + p.pey4 * gy) * Sign(y.alpha_y)) * p.ley);  // 4.E24
-  y.by = y.kya / Guard(y.cy * y.dy);                                                                 // 4.E26
-  y.fy0 = SineCurve(y.by, y.cy, y.dy, y.ey, y.alpha_y) + y.svy;                                      // 4.E19
-  return y;
-}
-
-// Weighting of the side force by longitudinal slip, 4.E58-4.E65 (without SVyk).
-template <class T>
-struct LateralWeight {
-  T byk, eyk, shyk, gyk;
-  double cyk;
-};
-
-template <class T>
-LateralWeight<T> CombinedLateralWeight(const P& p, const Common<T>& c, const T& gy) {
-  LateralWeight<T> w;
-  w.shyk = p.rhy1 + p.rhy2 * c.dfz;                                                                  // 4.E65
-  w.eyk = MinOne(p.rey1 + p.rey2 * c.dfz);                                                           // 4.E64
-  w.cyk = p.rcy1;                                                                                    // 4.E63
-  w.byk = (p.rby1 + p.rby4 * gy * gy) * CosAtan(p.rby2 * (c.alpha_star - p.rby3)) * p.lyka;          // 4.E62
-  const T g0 = CosineCurve(w.byk, w.cyk, 1.0, w.eyk, w.shyk);                                        // 4.E60
-  w.gyk = CosineCurve(w.byk, w.cyk, 1.0, w.eyk, c.kappa + w.shyk) / OrIfZero(g0, kEpsilon);          // 4.E59, 4.E61
-  return w;
-}
-
-// The kernel for one number type; `trace` is used only for T = double.
-template <class T>
-void Kernel(const P& p, const T& x_fz, const T& x_kappa, const T& x_alpha, const T& x_gamma, const T& x_vx,
-            const T& x_pressure, bool combined, T out[12], MagicFormulaTrace* trace) {
-  // --- Common quantities: normalised load and pressure, slip angle and camber as the equations take them ---
-  Common<T> c;
-  c.mf52 = p.version == MagicFormulaVersion::kMF52;
-  c.fz = x_fz;
-  c.kappa = x_kappa;
-  c.gamma = x_gamma;
-  c.fz0p = p.lfzo * p.fnomin;                                                                        // 4.E1
-  c.dfz = (c.fz - c.fz0p) / c.fz0p;                                                                  // 4.E2a
-  c.dpi = p.nompres > 0.0 ? T((x_pressure - p.nompres) / p.nompres) : T(0.0);                        // 4.E2b
-  c.sgn_vx = Sign(x_vx);
-  const T tan_alpha = Tan(x_alpha);
-  c.alpha_star = tan_alpha * c.sgn_vx;                                                               // 4.E3
-  c.cos_alpha = Cos(x_alpha);                                                                        // 4.E6, cos'a
-  if (c.mf52) {
-    c.gx = x_gamma * p.lgax;
-    c.gy = x_gamma * p.lgay;
-    c.gz = x_gamma * p.lgaz;
-  } else {
-    c.gx = c.gy = c.gz = Sin(x_gamma);                                                               // 4.E4
-  }
-  // Slip speed |Vs| = |Vcx| sqrt(kappa^2 + tan^2 alpha) scales the friction through LMUV (4.E7).
-  const T slip_speed = Abs(x_vx) * Sqrt(x_kappa * x_kappa + tan_alpha * tan_alpha);
-  const T speed_decay = 1.0 + p.lmuv * slip_speed / p.longvl;
-  c.lmux_star = p.lmux / speed_decay;                                                                // 4.E7
-  c.lmuy_star = p.lmuy / speed_decay;
-  if (c.mf52) {
-    c.lmux_prime = c.lmux_star;
-    c.lmuy_prime = c.lmuy_star;
-  } else {
-    const double a = kDigressiveFriction;
-    c.lmux_prime = a * c.lmux_star / (1.0 + (a - 1.0) * c.lmux_star);                                // 4.E8
-    c.lmuy_prime = a * c.lmuy_star / (1.0 + (a - 1.0) * c.lmuy_star);
-  }
-
-  // --- Pure slip forces ---
-  const Longitudinal<T> lx = PureLongitudinal(p, c);
-  const Lateral<T> ly = PureLateral(p, c, c.gy);
-
-  // --- Combined slip: the pure forces weighted by the other slip (4.E50-4.E67) ---
-  T fx = lx.fx0, fy = ly.fy0, gxa = 1.0, svyk = 0.0, bxa = 0.0, exa = 0.0;
-  LateralWeight<T> wy{0.0, 0.0, 0.0, 1.0, 0.0};
-  if (combined) {
-    const double shxa = p.rhx1;                                                                      // 4.E57
-    exa = MinOne(p.rex1 + p.rex2 * c.dfz);                                                           // 4.E56
-    const double cxa = p.rcx1;                                                                       // 4.E55
-    bxa = (p.rbx1 + p.rbx3 * c.gx * c.gx) * CosAtan(p.rbx2 * c.kappa) * p.lxal;                      // 4.E54
-    const T g0 = CosineCurve(bxa, cxa, 1.0, exa, T(shxa));                                           // 4.E52
-    gxa = CosineCurve(bxa, cxa, 1.0, exa, c.alpha_star + shxa) / OrIfZero(g0, kEpsilon);             // 4.E51, 4.E53
-    fx = gxa * lx.fx0;                                                                               // 4.E50
-
-    wy = CombinedLateralWeight(p, c, c.gy);
-    const T dvyk = ly.muy * c.fz * (p.rvy1 + p.rvy2 * c.dfz + p.rvy3 * c.gy) * CosAtan(p.rvy4 * c.alpha_star);
-    svyk = dvyk * Sin(p.rvy5 * Atan(p.rvy6 * c.kappa)) * p.lvyka;                                    // 4.E66, 4.E67
-    fy = wy.gyk * ly.fy0 + svyk;                                                                     // 4.E58
-  }
-
-  // --- Aligning moment: pneumatic trail times a side force, plus the residual torque (4.E31-4.E49) ---
-  const T kya_guarded = Guard(ly.kya);                                                               // 4.E39
-  const T sht = p.qhz1 + p.qhz2 * c.dfz + (p.qhz3 + p.qhz4 * c.dfz) * c.gz;                          // 4.E35
-  const T alpha_t = c.alpha_star + sht;                                                              // 4.E34
-  const T shf = ly.shy + ly.svy / kya_guarded;                                                       // 4.E38
-  const T alpha_r = c.alpha_star + shf;                                                              // 4.E37
-  // Camber in Bt and Dt as in (B84) and (B86): qbz4 gamma + qbz5 |gamma|, qdz3 gamma + qdz4 gamma^2.
-  const T bt = (p.qbz1 + p.qbz2 * c.dfz + p.qbz3 * c.dfz * c.dfz) * (1.0 + p.qbz4 * c.gz + p.qbz5 * Abs(c.gz)) * p.lky /
-               c.lmuy_star;                                                                          // 4.E40
-  const double ct = p.qcz1;                                                                          // 4.E41
-  const T dt0 = c.fz * (p.unloaded_radius / c.fz0p) * (p.qdz1 + p.qdz2 * c.dfz) * (1.0 - p.ppz1 * c.dpi) * p.ltr *
-                c.sgn_vx;                                                                            // 4.E42
-  const T dt = dt0 * (1.0 + p.qdz3 * c.gz + p.qdz4 * c.gz * c.gz);                                   // 4.E43
-  const T et = MinOne((p.qez1 + p.qez2 * c.dfz + p.qez3 * c.dfz * c.dfz) *
-                      (1.0 + (p.qez4 + p.qez5 * c.gz) * (2.0 / kPi) * Atan(bt * ct * alpha_t)));     // 4.E44
-  const T br = p.qbz9 * p.lky / c.lmuy_star + p.qbz10 * ly.by * ly.cy;                               // 4.E45
-  // Residual torque peak (4.E47, the cos'alpha applied once, in Mzr, as (B88)-(B90)); Cr = 1 (4.E46).
-  const T dr = c.fz * p.unloaded_radius *
-               ((p.qdz6 + p.qdz7 * c.dfz) * p.lres +
-                ((p.qdz8 + p.qdz9 * c.dfz) * (1.0 + p.ppz2 * c.dpi) + (p.qdz10 + p.qdz11 * c.dfz) * Abs(c.gz)) * c.gz *
-                    p.lkzc) *
-               c.lmuy_star * c.sgn_vx;
-
-  // The side force the trail acts on: MF 6.1 takes it at zero camber (4.E32, 4.E74), so that the camber's moment
-  // comes from the residual torque alone; MF 5.2 takes it at the camber, less the slip-induced part SVyk.
-  T fy_arm = 0.0, trail = 0.0, mzr = 0.0, s = 0.0, mz = 0.0;
-  T fy_zero_camber = ly.fy0, gyk_zero_camber = wy.gyk;
-  if (!c.mf52 && AnyNonZero(c.gy)) {
-    fy_zero_camber = PureLateral(p, c, T(0.0)).fy0;
-    if (combined && p.rby4 != 0.0) gyk_zero_camber = CombinedLateralWeight(p, c, T(0.0)).gyk;
-  }
-  if (!combined) {
-    trail = CosineCurve(bt, ct, dt, et, alpha_t) * c.cos_alpha;                                      // 4.E33
-    mzr = dr * CosAtan(br * alpha_r) * c.cos_alpha;                                                  // 4.E36
-    fy_arm = c.mf52 ? ly.fy0 : fy_zero_camber;
-    mz = -trail * fy_arm + mzr;                                                                      // 4.E31, 4.E32
-  } else {
-    const T ratio = lx.kxk / kya_guarded * c.kappa;
-    const T alpha_t_eq = Sqrt(alpha_t * alpha_t + ratio * ratio) * Sign(alpha_t);                    // 4.E77
-    const T alpha_r_eq = Sqrt(alpha_r * alpha_r + ratio * ratio) * Sign(alpha_r);                    // 4.E78
-    s = p.unloaded_radius * (p.ssz1 + p.ssz2 * (fy / c.fz0p) + (p.ssz3 + p.ssz4 * c.dfz) * c.gz) * p.ls;  // 4.E76
-    trail = CosineCurve(bt, ct, dt, et, alpha_t_eq) * c.cos_alpha;                                   // 4.E73
-    mzr = dr * CosAtan(br * alpha_r_eq) * c.cos_alpha;                                               // 4.E75
-    fy_arm = c.mf52 ? fy - svyk : gyk_zero_camber * fy_zero_camber;                                  // 4.E74
-    mz = -trail * fy_arm + mzr + s * fx;                                                             // 4.E71, 4.E72
-  }
-
-  // --- Overturning moment (B49; the book's 4.E69 with qsx12-qsx14) ---
-  const double r0 = p.unloaded_radius;
-  const double fz0 = p.fnomin;
-  const T& g = x_gamma;
-  const T load = c.fz / fz0;
-  const T qsx6_load = p.qsx6 * load;
-  const T mx = r0 * c.fz * p.lmx *
-                   (p.qsx1 * p.lvmx - p.qsx2 * g * (1.0 + p.ppmx1 * c.dpi) + p.qsx3 * fy / fz0 +
-                    p.qsx4 * Cos(p.qsx5 * Atan(qsx6_load * qsx6_load)) * Sin(p.qsx7 * g + p.qsx8 * Atan(p.qsx9 * fy / fz0)) +
-                    p.qsx10 * Atan(p.qsx11 * load) * g) +
-               r0 * p.lmx * (fy * (p.qsx13 + p.qsx14 * Abs(g)) - c.fz * p.qsx12 * g * Abs(g));
-
-  // --- Rolling resistance moment (B50), against the rolling: negative rolling forwards ---
-  const T v = x_vx / p.longvl;
-  T my = 0.0;
-  if (c.mf52) {
-    my = -r0 * c.fz * p.lmy * (p.qsy1 + p.qsy2 * fx / fz0 + p.qsy3 * Abs(v) + p.qsy4 * v * v * v * v) * c.sgn_vx;
-  } else {
-    const T load_term = p.qsy7 == 1.0 ? load : Pow(load, p.qsy7);
-    // (p/p0)^QSY8 is 1 at the nominal pressure, the common case; pow is not cheap.
-    const T pressure_term = (p.nompres > 0.0 && p.qsy8 != 0.0) ? PowUnlessOne(x_pressure / p.nompres, p.qsy8) : T(1.0);
-    my = -r0 * fz0 * p.lmy *
-         (p.qsy1 + p.qsy2 * fx / fz0 + p.qsy3 * Abs(v) + p.qsy4 * v * v * v * v + (p.qsy5 + p.qsy6 * load) * g * g) *
-         load_term * pressure_term * c.sgn_vx;
-  }
-
-  const T results[12] = {fx, fy, c.fz, mx, my, mz, lx.mux, ly.muy, trail, mzr, lx.kxk, ly.kya};
-  for (int i = 0; i < 12; ++i) out[i] = results[i];
-
-  if constexpr (std::is_same_v<T, double>) {
-    if (trace != nullptr) {
-      MagicFormulaTrace& t = *trace;
-      t.fz = x_fz, t.kappa = x_kappa, t.alpha = x_alpha, t.gamma = x_gamma, t.vx = x_vx, t.pressure = x_pressure;
-      t.fz0_prime = c.fz0p, t.dfz = c.dfz, t.dpi = c.dpi, t.alpha_star = c.alpha_star, t.gamma_star = c.gy;
-      t.shx = lx.shx, t.kappa_x = lx.kappa_x, t.cx = lx.cx, t.mux = lx.mux, t.dx = lx.dx, t.ex = lx.ex;
-      t.kxk = lx.kxk, t.bx = lx.bx, t.svx = lx.svx, t.fx0 = lx.fx0;
-      t.bxa = bxa, t.cxa = combined ? p.rcx1 : 0.0, t.exa = exa, t.shxa = combined ? p.rhx1 : 0.0, t.gxa = gxa, t.fx = fx;
-      t.kya = ly.kya, t.kyg0 = ly.kyg0, t.shy = ly.shy, t.svy = ly.svy, t.alpha_y = ly.alpha_y, t.cy = ly.cy;
-      t.muy = ly.muy, t.dy = ly.dy, t.ey = ly.ey, t.by = ly.by, t.fy0 = ly.fy0;
-      t.byk = wy.byk, t.cyk = wy.cyk, t.eyk = wy.eyk, t.shyk = wy.shyk, t.gyk = wy.gyk, t.svyk = svyk, t.fy = fy;
-      t.alpha_t = alpha_t, t.bt = bt, t.ct = ct, t.dt = dt, t.et = et, t.trail = trail;
-      t.alpha_r = alpha_r, t.br = br, t.dr = dr, t.mzr = mzr, t.s = s, t.fy_arm = fy_arm, t.mz = mz;
-      t.mx = mx, t.my = my;
-    }
-  }
-}
-
-}  // namespace
+namespace chassis::tyre {
+namespace detail {
 
 void MagicFormulaKernel(const MagicFormulaParams& p, const MfPoint& x, bool combined, TyreForces& out,
                         MagicFormulaTrace* trace) {
@@ -298,21 +16,58 @@ void MagicFormulaKernel(const MagicFormulaParams& p, const MfPoint& x, bool comb
   out.mux = r[6], out.muy = r[7], out.trail = r[8], out.mzr = r[9], out.kxk = r[10], out.kya = r[11];
 }
 
-void MagicFormulaKernelLanes(const MagicFormulaParams& p, const MfPoint (&x)[kLanes], bool combined,
-                             TyreForces (&out)[kLanes]) {
-  Lanes fz, kappa, alpha, gamma, vx, pressure;
-  for (int i = 0; i < kLanes; ++i) {
-    fz.Set(i, x[i].fz), kappa.Set(i, x[i].kappa), alpha.Set(i, x[i].alpha);
-    gamma.Set(i, x[i].gamma), vx.Set(i, x[i].vx), pressure.Set(i, x[i].pressure);
-  }
-  Lanes r[12];
-  Kernel<Lanes>(p, fz, kappa, alpha, gamma, vx, pressure, combined, r, nullptr);
-  for (int i = 0; i < kLanes; ++i) {
-    TyreForces& f = out[i];
-    f.fx = r[0].Get(i), f.fy = r[1].Get(i), f.fz = r[2].Get(i), f.mx = r[3].Get(i), f.my = r[4].Get(i);
-    f.mz = r[5].Get(i), f.mux = r[6].Get(i), f.muy = r[7].Get(i), f.trail = r[8].Get(i), f.mzr = r[9].Get(i);
-    f.kxk = r[10].Get(i), f.kya = r[11].Get(i);
-  }
+void baseline::LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
+                              MfLaneForces& out) {
+  EvaluateLanes(p, x, combined, out);
 }
 
-}  // namespace chassis::tyre::detail
+bool Avx2KernelAvailable() {
+#if defined(CHASSIS_HAVE_AVX_KERNELS)
+  static const bool available = __builtin_cpu_supports("avx2");
+  return available;
+#else
+  return false;
+#endif
+}
+
+bool Avx512KernelAvailable() {
+#if defined(CHASSIS_HAVE_AVX_KERNELS)
+  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  return available;
+#else
+  return false;
+#endif
+}
+
+namespace {
+
+struct KernelChoice {
+  LanesKernelFunction kernel;
+  const char* name;
+};
+
+KernelChoice ChooseKernel() {
+#if defined(CHASSIS_HAVE_AVX_KERNELS)
+  if (Avx512KernelAvailable()) return {&avx512::LockstepKernel, "avx512"};
+  if (Avx2KernelAvailable()) return {&avx2::LockstepKernel, "avx2"};
+#endif
+  return {&baseline::LockstepKernel, "baseline"};
+}
+
+const KernelChoice& Chosen() {
+  static const KernelChoice choice = ChooseKernel();
+  return choice;
+}
+
+}  // namespace
+
+void MagicFormulaKernelLanes(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
+                             MfLaneForces& out) {
+  Chosen().kernel(p, x, combined, out);
+}
+
+}  // namespace detail
+
+std::string_view MagicFormulaBatchInstructionSet() { return detail::Chosen().name; }
+
+}  // namespace chassis::tyre

@@ -1,14 +1,14 @@
 #pragma once
-// Internal: the Magic Formula equations at one operating point, shared by the single and batch evaluations, the
-// characteristics and the calculation note.
+// Internal: the Magic Formula equations at one operating point, shared by the single and batch evaluations,
+// the characteristics and the calculation note.
 
 #include "chassis/tyre/magic_formula.hpp"
 #include "lanes.hpp"
 
 namespace chassis::tyre::detail {
 
-/// An operating point ready for the equations: limited to the ranges, in the file's (unmirrored) frame, with the
-/// defaults resolved (vx != 0, pressure > 0) and fz > 0.
+/// An operating point ready for the equations: limited to the ranges, in the file's (unmirrored) frame, with
+/// the defaults resolved (vx != 0, pressure > 0) and fz > 0.
 struct MfPoint {
   double fz, kappa, alpha, gamma, vx, pressure;
 };
@@ -17,16 +17,48 @@ struct MfPoint {
 /// epsilon_K"); each takes the sign of the quantity it is added to.
 inline constexpr double kEpsilon = 1e-6;
 
-/// Digressive friction factor A_mu of the friction scaling lambda' = A lambda* / (1 + (A - 1) lambda*) (4.E8).
+/// Digressive friction factor A_mu of the friction scaling lambda' = A lambda* / (1 + (A - 1) lambda*)
+/// (4.E8).
 inline constexpr double kDigressiveFriction = 10.0;
 
-/// Fills `out` (and `trace` when not null) with the forces and moments at `x`. `combined` selects combined slip.
+/// Fills `out` (and `trace` when not null) with the forces and moments at `x`. `combined` selects combined
+/// slip.
 void MagicFormulaKernel(const MagicFormulaParams& p, const MfPoint& x, bool combined, TyreForces& out,
                         MagicFormulaTrace* trace);
 
-/// The same for kLanes points at once, in lockstep (lanes.hpp); the same equations, with the vectorisable atan,
-/// sin and cos of fast_math.hpp, so the results agree with MagicFormulaKernel to rounding.
-void MagicFormulaKernelLanes(const MagicFormulaParams& p, const MfPoint (&x)[kLanes], bool combined,
-                             TyreForces (&out)[kLanes]);
+/// kLanes operating points as columns, each as MfPoint describes: the input of the lockstep kernel.
+struct MfLanePoints {
+  double fz[kLanes], kappa[kLanes], alpha[kLanes], gamma[kLanes], vx[kLanes], pressure[kLanes];
+};
+
+/// The lockstep kernel's results for kLanes points as columns, with the meaning of the TyreForces fields.
+struct MfLaneForces {
+  double fx[kLanes], fy[kLanes], fz[kLanes], mx[kLanes], my[kLanes], mz[kLanes];
+  double mux[kLanes], muy[kLanes], trail[kLanes], mzr[kLanes], kxk[kLanes], kya[kLanes];
+};
+
+/// The same for kLanes points at once, in lockstep (lanes.hpp); the same equations, with the vectorisable
+/// atan, sin, cos, exp and log of fast_math.hpp, so the results agree with MagicFormulaKernel to rounding.
+/// Runs the AVX-512 or AVX2 copy of the kernel when the processor has it, the baseline copy otherwise; all
+/// give the same bits.
+void MagicFormulaKernelLanes(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
+                             MfLaneForces& out);
+
+/// The copies MagicFormulaKernelLanes chooses from (kernel_isa.hpp), for the tests that compare them.
+using LanesKernelFunction = void (*)(const MagicFormulaParams&, const MfLanePoints&, bool, MfLaneForces&);
+namespace baseline {
+void LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
+}
+#if defined(CHASSIS_HAVE_AVX_KERNELS)
+namespace avx2 {
+void LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
+}
+namespace avx512 {
+void LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
+}
+#endif
+/// Whether this build has the copy for the instruction set and the processor can run it.
+bool Avx2KernelAvailable();
+bool Avx512KernelAvailable();
 
 }  // namespace chassis::tyre::detail

@@ -1,5 +1,5 @@
-// The vectorisable atan, sin, cos and tan of the batch kernel (src/tyre/fast_math.hpp) against <cmath>, over
-// arguments from 1e-12 to 1e8 in magnitude (seeded): within 4 ulp (glibc's own are within 1 ulp), the special
+// The vectorisable atan, sin, cos, tan, exp and log of the batch kernel (src/tyre/fast_math.hpp) against
+// <cmath>, over wide argument ranges (seeded): within 4 ulp (glibc's own are within 1 ulp), the special
 // values, and the vector forms giving the scalar forms' bits.
 
 #include <gtest/gtest.h>
@@ -59,6 +59,62 @@ TEST(FastMath, SinCosTanWithinFourUlpOfTheLibrary) {
   EXPECT_TRUE(std::isnan(FastCos(std::nan(""))));
 }
 
+TEST(FastMath, ExpAndLogWithinFourUlpOfTheLibrary) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> argument(-700.0, 700.0), small(-2.0, 2.0), exponent(-300.0, 300.0);
+  double worst_exp = 0.0, worst_log = 0.0;
+  for (int i = 0; i < 400000; ++i) {
+    const double x = i % 2 == 0 ? argument(rng) : small(rng);
+    worst_exp = std::max(worst_exp, Ulps(FastExp(x), std::exp(x)));
+    const double y = i % 2 == 0 ? std::pow(10.0, exponent(rng)) : 1.0 + 0.5 * small(rng);
+    // Near log's zero at 1 the relative error is judged against the absolute scale of the argument's ulp.
+    if (std::fabs(y - 1.0) > 1e-3) worst_log = std::max(worst_log, Ulps(FastLog(y), std::log(y)));
+    EXPECT_NEAR(FastLog(y), std::log(y), 4.5e-16 * std::max(1.0, std::fabs(std::log(y))));
+  }
+  EXPECT_LE(worst_exp, 4.0);
+  EXPECT_LE(worst_log, 4.0);
+  // Beyond the reductions' ranges, and the special values: the library's.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(FastExp(800.0), inf);
+  EXPECT_EQ(FastExp(-800.0), 0.0);
+  EXPECT_EQ(FastExp(-745.0), std::exp(-745.0));  // subnormal
+  EXPECT_EQ(FastExp(0.0), 1.0);
+  EXPECT_EQ(FastLog(1.0), 0.0);
+  EXPECT_EQ(FastLog(0.0), -inf);
+  EXPECT_TRUE(std::isnan(FastLog(-1.0)));
+  EXPECT_EQ(FastLog(1e-310), std::log(1e-310));  // subnormal
+  EXPECT_TRUE(std::isnan(FastExp(std::nan(""))));
+}
+
+TEST(FastMath, PowThroughExpAndLog) {
+  // x^y = e^(y log x): the error of log x, a few ulp, is scaled by |y log x| in the exponential, so the
+  // relative error is within about 4 |y log x| ulp. Loads and pressure ratios (0.05-20) to the powers of the
+  // Magic Formula (QSY7, QSY8 in -2..2): 1e-14 relative covers it (|y log x| < 6: 6 x 4 x 2.2e-16 = 5.3e-15).
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> log_base(std::log(0.05), std::log(20.0)), power(-2.0, 2.0);
+  Lanes x;
+  double y = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    for (int l = 0; l < kLanes; ++l) x.Set(l, std::exp(log_base(rng)));
+    y = power(rng);
+    const Lanes r = Pow(x, y);
+    for (int l = 0; l < kLanes; ++l) {
+      const double expected = std::pow(x.Get(l), y);
+      ASSERT_NEAR(r.Get(l), expected, 1e-14 * expected) << x.Get(l) << "^" << y;
+    }
+  }
+  // Arguments outside log's range take the library's pow, lane by lane; 1 to any power is 1 in PowUnlessOne.
+  const double values[] = {-8.0, 0.0, 2.0, 1.0, std::numeric_limits<double>::infinity(), 0.5, 1e-310, 3.0};
+  for (int l = 0; l < kLanes; ++l) x.Set(l, values[l % 8]);
+  const Lanes r = Pow(x, 3.0), one = PowUnlessOne(x, 0.37);
+  for (int l = 0; l < kLanes; ++l) {
+    if (!FastLogInRange(x.Get(l))) {
+      EXPECT_EQ(r.Get(l), std::pow(x.Get(l), 3.0)) << l;
+    }
+  }
+  EXPECT_EQ(one.Get(3), 1.0);
+}
+
 TEST(FastMath, VectorLanesGiveTheScalarFormsBits) {
   Lanes x;
   const double values[] = {-3.0, -0.4, 1e-9, 0.7, 2.9, 12.0, -1e6, 0.0};
@@ -72,6 +128,19 @@ TEST(FastMath, VectorLanesGiveTheScalarFormsBits) {
     EXPECT_EQ(Sign(x).Get(i), Sign(x.Get(i))) << i;
     EXPECT_EQ(MinOne(x).Get(i), MinOne(x.Get(i))) << i;
     EXPECT_EQ(Sqrt(Abs(x)).Get(i), std::sqrt(std::fabs(x.Get(i)))) << i;
+  }
+  // exp and log, with lanes beyond the reductions' ranges among them; tan and cos from one reduction.
+  Lanes e;
+  const double exp_values[] = {-3.0, 700.5, -0.4, 1e-300, 12.0, -900.0, 0.0, 709.0};
+  for (int i = 0; i < kLanes; ++i) e.Set(i, exp_values[i % 8]);
+  const Lanes ex = Exp(e), lg = Log(Abs(e));
+  Lanes tan_x, cos_x;
+  TanCos(x, tan_x, cos_x);
+  for (int i = 0; i < kLanes; ++i) {
+    EXPECT_EQ(ex.Get(i), FastExp(e.Get(i))) << i;
+    EXPECT_EQ(lg.Get(i), FastLog(std::fabs(e.Get(i)))) << i;
+    EXPECT_EQ(tan_x.Get(i), FastTan(x.Get(i))) << i;
+    EXPECT_EQ(cos_x.Get(i), FastCos(x.Get(i))) << i;
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "chassis/core/explain.hpp"
@@ -104,6 +105,11 @@ class MagicFormula final : public TyreModel {
   MagicFormulaOptions options_;
   bool mirrored_ = false;
 };
+
+/// The instruction set the batch evaluation (MagicFormula::EvaluateBatch) runs with on this processor: "avx512",
+/// "avx2" or "baseline" (SSE2 on x86-64, plain code elsewhere), chosen once at the first call. Every choice gives
+/// the same bits, so this is for reporting speed, not a difference in the results.
+std::string_view MagicFormulaBatchInstructionSet();
 
 /// The calculation note of one evaluation: the operating point (and any limit that applied), dfz and dpi, then
 /// the longitudinal force (Kxk = BCD, Bx, Cx, Dx, Ex, SHx, SVx, Fx0, Gxa, Fx), the lateral force (Kya, By, Cy, Dy,
