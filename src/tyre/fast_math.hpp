@@ -9,10 +9,11 @@
 // atan: atan(-x) = -atan(x); then |x| goes to the nearest of the centres tan(k pi/16), k = 0..7 (chosen by
 // masks, not an index), or past the last to pi/2 - atan(1/|x|), which leaves |u| <= tan(pi/32) for the odd
 // Taylor series to u^17; one division. The constants are tan(k pi/16), tan((k + 1/2) pi/16) and k pi/16
-// rounded to double. sin, cos, tan: x = k pi/2 + r with k the nearest integer to 2x/pi (rounded by adding 1.5
-// 2^52, whose low bits then hold k mod 4) and r computed with pi/2 split in a 33-bit head (k times it is
+// rounded to double. tan: x = k pi/2 + r with k the nearest integer to 2x/pi (rounded by adding
+// 1.5 2^52, whose low bits then hold k mod 4) and r computed with pi/2 split in a 33-bit head (k times it is
 // exact for |k| < 2^20) and a tail; then the Taylor series of sin r to r^15 and cos r to r^16 on |r| <= pi/4
-// (remainders below 5e-17 and 3e-18), and the quadrant k mod 4. The reduction is accurate for |x| < 1e5;
+// (remainders below 5e-17 and 3e-18), and the quadrant k mod 4. sin and cos: the same on half turns, one series
+// (see FastSinReduced). The reductions are accurate for |x| < 1e5;
 // beyond it, and for NaN, the callers use the C library. exp and log: see FastExpReduced and FastLogReduced.
 
 #include <bit>
@@ -53,6 +54,14 @@ template <class F, class I>
 inline F Select(const F& a, const F& b, const I& mask) {
   using T = FloatTraits<F>;
   return T::FromBits((T::Bits(a) & ~mask) | (T::Bits(b) & mask));
+}
+
+// c[0] + x (c[1] + x (c[2] + ...)).
+template <class F, int N>
+inline F Horner(const F& x, const double (&c)[N]) {
+  F r = FloatTraits<F>::Splat(c[N - 1]);
+  for (int i = N - 2; i >= 0; --i) r = c[i] + x * r;
+  return r;
 }
 
 // atan(k pi/16) = k pi/16 at the centres c_k = tan(k pi/16); a point goes to the centre of its sixteenth of a
@@ -141,18 +150,49 @@ inline F SelectNegate(const F& a, const F& b, const I& pick_b, const I& negate) 
   return T::FromBits(T::Bits(Select(a, b, I(0 - (pick_b & 1)))) ^ ((negate & 1) << 63));
 }
 
+// sin and cos on half turns, one series for both: x = k pi + r for sin, x = (k + 1/2) pi + r for cos, with k
+// rounded by the shift (its low bit is the parity of k) and pi split as pi/2 above, |r| <= pi/2 (+ rounding);
+// then sin x = (-1)^k sin r and cos x = (-1)^(k+1) sin r, sin r by its odd Taylor series to r^21 (remainder
+// below 1.2e-18 at pi/2). One series of eleven terms where the quarter-turn reduction needs both the sine and
+// cosine series (seventeen) and a selection.
+inline constexpr double kInvPi = 0.3183098861837907;
+inline constexpr double kPiHead = 2.0 * kHalfPiHead;  // exact: the same 33 significant bits
+inline constexpr double kPiTail = 2.0 * kHalfPiTail;
+inline constexpr double kSinSeries[10] = {-1.0 / 6,
+                                          1.0 / 120,
+                                          -1.0 / 5040,
+                                          1.0 / 362880,
+                                          -1.0 / 39916800,
+                                          1.0 / 6227020800,
+                                          -1.0 / 1307674368000,
+                                          1.0 / 355687428096000,
+                                          -1.0 / 121645100408832000,
+                                          1.0 / 51090942171709440000.0};
+
+template <class F>
+inline F HalfTurnSin(const F& r) {  // sin r, |r| <= pi/2 (+ rounding)
+  const F r2 = r * r;
+  return r + r * (r2 * Horner(r2, kSinSeries));
+}
+
 // For |x| < kFastTrigLimit.
 template <class F>
 inline F FastSinReduced(const F& x) {
-  typename FloatTraits<F>::Int q;
-  const F r = ReduceQuarterTurns(x, q);
-  return SelectNegate(SinKernel(r), CosKernel(r), q, q >> 1);  // sin r, cos r, -sin r, -cos r
+  using T = FloatTraits<F>;
+  const F shifted = x * kInvPi + kRoundingShift;
+  const auto odd = T::Bits(shifted) & 1;
+  const F k = shifted - kRoundingShift;
+  const F r = (x - k * kPiHead) - k * kPiTail;
+  return T::FromBits(T::Bits(HalfTurnSin(r)) ^ (odd << 63));
 }
 template <class F>
 inline F FastCosReduced(const F& x) {
-  typename FloatTraits<F>::Int q;
-  const F r = ReduceQuarterTurns(x, q);
-  return SelectNegate(CosKernel(r), SinKernel(r), q, (q + 1) >> 1);  // cos r, -sin r, -cos r, sin r
+  using T = FloatTraits<F>;
+  const F shifted = (x * kInvPi - 0.5) + kRoundingShift;  // k nearest to x/pi - 1/2 (within rounding: |r| stays ~pi/2)
+  const auto even = (T::Bits(shifted) & 1) ^ 1;
+  const F h = (shifted - kRoundingShift) + 0.5;  // k + 1/2, exact
+  const F r = (x - h * kPiHead) - h * kPiTail;
+  return T::FromBits(T::Bits(HalfTurnSin(r)) ^ (even << 63));
 }
 template <class F>
 inline F FastTanReduced(const F& x) {
@@ -161,14 +201,15 @@ inline F FastTanReduced(const F& x) {
   const F s = SinKernel(r), c = CosKernel(r);
   return SelectNegate(s, c, q, q) / Select(c, s, decltype(q)(0 - (q & 1)));  // s / c, or -c / s
 }
-// tan x and cos x from one reduction: the results of FastTanReduced and FastCosReduced, bit for bit.
+// tan x and cos x from one quarter-turn reduction: tan x is FastTanReduced's, bit for bit; cos x is from the
+// quarter-turn series, within the same few ulp of the library as FastCosReduced but not always its bits.
 template <class F>
 inline void FastTanCosReduced(const F& x, F& tan_x, F& cos_x) {
   typename FloatTraits<F>::Int q;
   const F r = ReduceQuarterTurns(x, q);
   const F s = SinKernel(r), c = CosKernel(r);
   tan_x = SelectNegate(s, c, q, q) / Select(c, s, decltype(q)(0 - (q & 1)));
-  cos_x = SelectNegate(c, s, q, (q + 1) >> 1);
+  cos_x = SelectNegate(c, s, q, (q + 1) >> 1);  // cos r, -sin r, -cos r, sin r
 }
 
 // exp: x = k ln2 + r with k the nearest integer to x/ln2 (the rounding shift again: the low bits of the
@@ -185,13 +226,6 @@ inline constexpr double kExpSeries[14] = {
     1.0,        1.0,         1.0 / 2,      1.0 / 6,       1.0 / 24,       1.0 / 120,       1.0 / 720,
     1.0 / 5040, 1.0 / 40320, 1.0 / 362880, 1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600, 1.0 / 6227020800};
 
-// c[0] + x (c[1] + x (c[2] + ...)).
-template <class F, int N>
-inline F Horner(const F& x, const double (&c)[N]) {
-  F r = FloatTraits<F>::Splat(c[N - 1]);
-  for (int i = N - 2; i >= 0; --i) r = c[i] + x * r;
-  return r;
-}
 
 template <class F>
 inline F FastExpReduced(const F& x) {

@@ -226,7 +226,7 @@ inline Lanes Tan(const Lanes& a) {
   return Trig(
       a, [](const LaneVector& x) { return FastTanReduced(x); }, [](double x) { return std::tan(x); });
 }
-// Tan(a) and Cos(a) from one reduction, bit for bit.
+// Tan(a) and the cosine of a from one reduction (FastTanCosReduced: Tan's bits, a cosine within a few ulp).
 inline void TanCos(const Lanes& a, Lanes& tan_a, Lanes& cos_a) {
   LaneIntVector outside{};
   for (int k = 0; k < kParts; ++k) {
