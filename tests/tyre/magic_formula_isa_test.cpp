@@ -60,19 +60,22 @@ void ExpectSameAsBaseline(LanesKernelFunction kernel, const char* name) {
   EXPECT_EQ(groups, 400);
 }
 
-TEST(MagicFormulaIsa, Avx2CopyGivesTheBaselineBits) {
+TEST(MagicFormulaIsa, EveryCopyTheProcessorRunsGivesTheBaselineBits) {
 #if defined(CHASSIS_HAVE_AVX_KERNELS)
-  if (!Avx2KernelAvailable()) GTEST_SKIP() << "this processor has no AVX2";
-  ExpectSameAsBaseline(&avx2::LockstepKernel, "avx2");
-#else
-  GTEST_SKIP() << "this build has no AVX copies (not x86-64)";
-#endif
-}
-
-TEST(MagicFormulaIsa, Avx512CopyGivesTheBaselineBits) {
-#if defined(CHASSIS_HAVE_AVX_KERNELS)
-  if (!Avx512KernelAvailable()) GTEST_SKIP() << "this processor has no AVX-512 F and DQ";
-  ExpectSameAsBaseline(&avx512::LockstepKernel, "avx512");
+  struct Copy {
+    const char* name;
+    bool available;
+    LanesKernelFunction kernel;
+  };
+  const Copy copies[] = {{"avx2", Avx2KernelAvailable(), &avx2::LockstepKernel},
+                         {"avx512", Avx512KernelAvailable(), &avx512::LockstepKernel}};
+  int compared = 0;
+  for (const Copy& copy : copies) {
+    if (!copy.available) continue;
+    ExpectSameAsBaseline(copy.kernel, copy.name);
+    ++compared;
+  }
+  if (compared == 0) GTEST_SKIP() << "this processor has neither AVX2 nor AVX-512: only the baseline runs";
 #else
   GTEST_SKIP() << "this build has no AVX copies (not x86-64)";
 #endif
