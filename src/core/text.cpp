@@ -1,8 +1,8 @@
 #include "chassis/core/text.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace chassis::text {
 
@@ -46,8 +46,8 @@ std::string FormatNumber(double value, int significant) {
   if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
   if (value == 0.0) return "0";
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, significant);
+  return std::string(buffer, result.ptr);  // as printf's %.*g
 }
 
 std::string Join(const std::vector<std::string>& words, std::string_view separator) {

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <string>
 #include <utility>
@@ -81,9 +80,12 @@ class Scanner {
     std::string where = "at the end (character " + std::to_string(code_.size() + 1) + ")";
     if (at < code_.size()) {
       const unsigned u = static_cast<unsigned char>(code_[at]);
-      char what[16] = "a space";
-      if (u > 0x20 && u < 0x7F) std::snprintf(what, sizeof what, "'%c'", static_cast<char>(u));
-      if (u < 0x20 || u >= 0x7F) std::snprintf(what, sizeof what, "byte 0x%02X", u);
+      std::string what = "a space";
+      if (u > 0x20 && u < 0x7F) what = std::string("'") + static_cast<char>(u) + "'";
+      if (u < 0x20 || u >= 0x7F) {
+        const char* const hex = "0123456789ABCDEF";
+        what = std::string("byte 0x") + hex[u >> 4] + hex[u & 0xF];
+      }
       where = "at character " + std::to_string(at + 1) + " (" + what + ")";
     }
     throw InputError("tyre designation \"" + shown + "\" is not valid " + where + ": " + detail + "\n    " +
@@ -376,8 +378,8 @@ std::string FormatTyreDesignation(const TyreDesignation& t) {
   std::string out = t.prefix_code;
   if (t.flotation) {
     char width[32];
-    std::snprintf(width, sizeof width, "%.2f", *t.section_width_in);
-    out += text::FormatNumber(*t.overall_diameter_in) + "x" + width;
+    const auto written = std::to_chars(width, width + sizeof width, *t.section_width_in, std::chars_format::fixed, 2);
+    out += text::FormatNumber(*t.overall_diameter_in) + "x" + std::string(width, written.ptr);
   } else {
     out += text::FormatNumber(t.width_mm) + "/" + text::FormatNumber(t.aspect_ratio_pct) + " ";
   }
