@@ -117,18 +117,7 @@ TyreForces MagicFormula::Evaluate(const TyreInput& in, MagicFormulaTrace* trace)
 void MagicFormula::EvaluateBatch(const TyreInputBatch& in, TyreForcesBatch& out) const {
   const std::size_t n = TyreBatchSize(in);
   out.Resize(n);
-  const auto store = [&out](std::size_t i, TyreForces f) {
-    out.fx[i] = f.fx;
-    out.fy[i] = f.fy;
-    out.fz[i] = f.fz;
-    out.mx[i] = f.mx;
-    out.my[i] = f.my;
-    out.mz[i] = f.mz;
-    out.mux[i] = f.mux;
-    out.muy[i] = f.muy;
-    out.trail[i] = f.trail;
-    out.limited[i] = f.limited;
-  };
+
   // Groups of kLanes points go through the lockstep kernel, as columns in and out; a point off the ground
   // rides along at the nominal load and is zeroed afterwards, as Evaluate zeroes it. The tail goes point by
   // point.
@@ -168,12 +157,12 @@ void MagicFormula::EvaluateBatch(const TyreInputBatch& in, TyreForcesBatch& out)
       for (std::size_t l = 0; l < lanes; ++l) {
         if (TyreBatchPoint(in, i + l).fz > 0.0) continue;
         const std::uint8_t limited = out.limited[i + l];
-        store(i + l, TyreForces{});
+        out.Set(i + l, TyreForces{});
         out.limited[i + l] = limited;
       }
     }
   }
-  for (; i < n; ++i) store(i, Evaluate(TyreBatchPoint(in, i)));
+  for (; i < n; ++i) out.Set(i, Evaluate(TyreBatchPoint(in, i)));
 }
 
 std::vector<std::string> MagicFormula::LimitWarnings(const TyreInput& in) const {

@@ -27,6 +27,19 @@ TyreForces TyreForcesBatch::At(std::size_t i) const {
   return f;
 }
 
+void TyreForcesBatch::Set(std::size_t i, const TyreForces& f) {
+  fx[i] = f.fx;
+  fy[i] = f.fy;
+  fz[i] = f.fz;
+  mx[i] = f.mx;
+  my[i] = f.my;
+  mz[i] = f.mz;
+  mux[i] = f.mux;
+  muy[i] = f.muy;
+  trail[i] = f.trail;
+  limited[i] = f.limited;
+}
+
 std::size_t TyreBatchSize(const TyreInputBatch& in) {
   const std::size_t n = in.fz.size();
   const auto check = [n](std::span<const double> column, const char* name, bool optional) {
@@ -68,17 +81,7 @@ void TyreModel::EvaluateBatch(const TyreInputBatch& in, TyreForcesBatch& out) co
   const std::size_t n = TyreBatchSize(in);
   out.Resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const TyreForces f = Evaluate(TyreBatchPoint(in, i));
-    out.fx[i] = f.fx;
-    out.fy[i] = f.fy;
-    out.fz[i] = f.fz;
-    out.mx[i] = f.mx;
-    out.my[i] = f.my;
-    out.mz[i] = f.mz;
-    out.mux[i] = f.mux;
-    out.muy[i] = f.muy;
-    out.trail[i] = f.trail;
-    out.limited[i] = f.limited;
+    out.Set(i, Evaluate(TyreBatchPoint(in, i)));
   }
 }
 

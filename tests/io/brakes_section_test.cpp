@@ -7,9 +7,12 @@
 
 #include "chassis/core/error.hpp"
 #include "chassis/io/vehicle_file.hpp"
+#include "io_test_support.hpp"
 
 namespace chassis::io {
 namespace {
+
+using test_support::Replace;
 
 using ::testing::HasSubstr;
 
@@ -43,21 +46,7 @@ front_share = 0.7
 parking_brake_axle = "front"
 )";
 
-std::string Error(const std::string& text) {
-  try {
-    ParseVehicleFile(text, "car.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test set-up: '" << from << "' not in the base file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+std::string Error(const std::string& text) { return test_support::VehicleFileError(text); }
 
 TEST(BrakesSection, ReadsTheBalanceAndTheParkingBrakeAxle) {
   const auto v = ParseVehicleFile(kCar, "car.toml").vehicle;

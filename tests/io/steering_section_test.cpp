@@ -9,9 +9,12 @@
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/io/vehicle_file.hpp"
+#include "io_test_support.hpp"
 
 namespace chassis::io {
 namespace {
+
+using test_support::Replace;
 
 constexpr double kDeg = kPi / 180.0;
 
@@ -58,21 +61,7 @@ max_steer_inner = "40 deg"
 assist = { type = "EPAS", gain = 8.0, max_assist_torque = "60 N m", motor_reduction = 16.5, speed_factors = [[0, 1.0], [100, 0.3]] }
 )";
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test set-up: '" << from << "' not in the base file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-std::string Error(const std::string& text) {
-  try {
-    ParseVehicleFile(text, "car.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string Error(const std::string& text) { return test_support::VehicleFileError(text); }
 
 TEST(SteeringSection, ReadsEveryKeyIntoSi) {
   const auto f = ParseVehicleFile(kCar, "car.toml");

@@ -10,9 +10,12 @@
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/io/vehicle_file.hpp"
+#include "io_test_support.hpp"
 
 namespace chassis::io {
 namespace {
+
+using test_support::Replace;
 
 // A vehicle with a double wishbone front and a lumped rear. Line numbers matter: the cases below expect them.
 const std::string kBase = R"(name = "Test car"
@@ -71,13 +74,6 @@ wheel_rate = "22 N/mm"
 unsprung_mass = "35 kg"
 unsprung_cg_height = "0.30 m"
 )";
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test set-up: '" << from << "' not in the base file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
 TEST(SuspensionSection, ReadsBothAxlesIntoSi) {
   const VehicleFile f = ParseVehicleFile(kBase, "car.toml");

@@ -9,9 +9,12 @@
 #include <string>
 
 #include "chassis/core/error.hpp"
+#include "io_test_support.hpp"
 
 namespace chassis::io {
 namespace {
+
+using test_support::Replace;
 
 using ::testing::HasSubstr;
 
@@ -41,20 +44,8 @@ force_ratio = 9
 car_kerb_mass = "1.55 t"
 )";
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test set-up: '" << from << "' not in the base file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 std::string Error(const std::string& text) {
-  try {
-    ParseTrailerFile(text, "caravan.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test_support::ErrorOf([&text] { static_cast<void>(ParseTrailerFile(text, "caravan.toml")); });
 }
 
 TEST(TrailerFile, ReadsEveryKeyIntoSi) {

@@ -7,9 +7,12 @@
 
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
+#include "io_test_support.hpp"
 
 namespace chassis::io {
 namespace {
+
+using test_support::Replace;
 
 // A complete, valid vehicle file. Line numbers matter: the bad-input cases below expect them.
 const std::string kGood = R"(name = "Test hatchback"
@@ -42,13 +45,6 @@ final_drive = 3.9
 efficiency = 0.90
 shift_time = "0.3 s"
 )";
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test set-up: '" << from << "' not in the base file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
 TEST(VehicleFile, ReadsEveryKeyIntoSi) {
   const auto f = ParseVehicleFile(kGood, "car.toml");

@@ -99,6 +99,8 @@ struct TyreForcesBatch {
   std::size_t size() const { return fx.size(); }
   /// The forces of point i as a TyreForces (mzr, kxk and kya are not kept in a batch and are 0).
   TyreForces At(std::size_t i) const;
+  /// Stores the kept fields of `f` as point i (i < size()).
+  void Set(std::size_t i, const TyreForces& f);
 };
 
 /// A steady-state tyre model. Implementations are immutable after construction and safe to share between threads.
