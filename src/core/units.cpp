@@ -108,6 +108,12 @@ constexpr std::array kUnits = {
     UnitEntry{"N/deg", Dimension::kCorneringStiffness, 1.0 / kDeg, true},
     UnitEntry{"V", Dimension::kVoltage, 1.0, true},
     UnitEntry{"kV", Dimension::kVoltage, 1e3, true},
+    UnitEntry{"m^3", Dimension::kVolume, 1.0, true},
+    UnitEntry{"m3", Dimension::kVolume, 1.0, false},
+    UnitEntry{"l", Dimension::kVolume, 1e-3, true},
+    UnitEntry{"L", Dimension::kVolume, 1e-3, false},
+    UnitEntry{"cm^3", Dimension::kVolume, 1e-6, true},
+    UnitEntry{"cc", Dimension::kVolume, 1e-6, false},
 };
 
 // Canonical spelling of a unit: trimmed, '*', '.' and the middle dot between factors become one space, runs of
@@ -180,6 +186,7 @@ std::string_view DimensionName(Dimension d) {
     case Dimension::kAngularStiffness: return "angular stiffness";
     case Dimension::kCorneringStiffness: return "cornering stiffness";
     case Dimension::kVoltage: return "voltage";
+    case Dimension::kVolume: return "volume";
   }
   return "quantity";
 }

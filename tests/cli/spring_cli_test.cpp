@@ -36,7 +36,7 @@ void ExpectRejected(const std::string& args, std::initializer_list<const char*> 
 // --- spring air
 // ----------------------------------------------------------------------------------------------
 
-const std::string kAir = "spring air --effective-area \"150 cm^2\" --volume-litres 2.5 --pressure \"5 bar\"";
+const std::string kAir = "spring air --effective-area \"150 cm^2\" --volume \"2.5 l\" --pressure \"5 bar\"";
 
 // Closed forms (book Sect. 3.4.1): at design F = (p - p_a) A_e = 5e5 x 0.015 = 7500 N and
 // k = n p A_e^2 / V = 1.4 x 601325 x 0.015^2 / 0.0025 = 75.767 N/mm; the load 7500 N / g bounces on it at
@@ -72,16 +72,19 @@ TEST(SpringCommand, AirSpringExplainAndCsv) {
 // V_0 / A_e = 2.5 l / 150 cm^2 = 166.7 mm: 200 mm of travel would compress the gas to nothing.
 TEST(SpringCommand, AirSpringBadInputsNameTheOption) {
   ExpectRejected(kAir + " --travel \"200 mm\"", {"--travel 200 mm", "leaves no volume"});
-  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume-litres 2.5 --pressure \"5 kg\"",
+  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume \"2.5 l\" --pressure \"5 kg\"",
                  {"--pressure 5 kg"});
-  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume-litres 2.5 --pressure \"-5 bar\"",
+  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume \"2.5 l\" --pressure \"-5 bar\"",
                  {"--pressure -5 bar", "gauge pressure"});
-  ExpectRejected("spring air --effective-area \"0 cm^2\" --volume-litres 2.5 --pressure \"5 bar\"",
+  ExpectRejected("spring air --effective-area \"0 cm^2\" --volume \"2.5 l\" --pressure \"5 bar\"",
                  {"--effective-area 0 cm^2"});
   ExpectRejected(kAir + " --polytropic-index 2", {"--polytropic-index 2", "[1, 1.4]"});
-  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume-litres 0 --pressure \"5 bar\"",
-                 {"--volume-litres 0"});
-  ExpectRejected("spring air --volume-litres 2.5 --pressure \"5 bar\"", {"--effective-area"});  // required
+  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume \"0 l\" --pressure \"5 bar\"",
+                 {"--volume 0 l", "(0, 100] l"});
+  ExpectRejected("spring air --volume \"2.5 l\" --pressure \"5 bar\"", {"--effective-area"});  // required
+  // A volume without its unit names the units to give.
+  ExpectRejected("spring air --effective-area \"150 cm^2\" --volume 2.5 --pressure \"5 bar\"",
+                 {"--volume 2.5", "has no unit", "m^3, l or cm^3"});
 }
 
 // --- spring from-wheel-rate

@@ -60,6 +60,11 @@ TEST(Units, ExactConversionFactors) {
   ExpectFactor("2.2 bar", D::kPressure, 220000.0);
   ExpectFactor("1 psi", D::kPressure, 6894.757293168361);
   ExpectFactor("1 kPa", D::kPressure, 1000.0);
+  ExpectFactor("2.5 l", D::kVolume, 2.5e-3);
+  ExpectFactor("2.5 L", D::kVolume, 2.5e-3);
+  ExpectFactor("500 cm^3", D::kVolume, 5e-4);
+  ExpectFactor("500 cm³", D::kVolume, 5e-4);
+  ExpectFactor("0.003 m^3", D::kVolume, 0.003);
   ExpectFactor("12%", D::kDimensionless, 0.12);
   ExpectFactor("0.9", D::kDimensionless, 0.9);
 }

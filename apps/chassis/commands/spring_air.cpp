@@ -20,8 +20,7 @@ using units::Dimension;
 
 struct AirArgs {
   CommonArgs common;
-  std::string area, pressure, atmospheric = "101.325 kPa", travel = "80 mm", compression = "0 mm";
-  double volume_litres = 0.0;
+  std::string area, volume, pressure, atmospheric = "101.325 kPa", travel = "80 mm", compression = "0 mm";
   double index = 1.4;
   int points = 33;
 };
@@ -33,8 +32,7 @@ void AddAirSpring(CLI::App* spring) {
       "air", "Air spring, p V^n constant: F = (p - p_a) A_e, k = n p A_e^2 / V (book Sect. 3.4.1)");
   auto a = std::make_shared<AirArgs>();
   t->add_option("--effective-area", a->area, "Effective area A_e, e.g. \"150 cm^2\"")->required();
-  t->add_option("--volume-litres", a->volume_litres, "Gas volume V_0 at design, in litres, e.g. 2.5")
-      ->required();
+  t->add_option("--volume", a->volume, "Gas volume V_0 at design, e.g. \"2.5 l\"")->required();
   t->add_option("--pressure", a->pressure, "Gauge pressure p_0 - p_a at design, e.g. \"5 bar\"")->required();
   t->add_option("--polytropic-index", a->index, "n: 1.4 adiabatic (ride frequencies), 1 isothermal (slow)")
       ->capture_default_str();
@@ -51,13 +49,12 @@ void AddAirSpring(CLI::App* spring) {
     s.effective_area = ParseOption("--effective-area", a->area, Dimension::kArea);
     s.gauge_pressure = ParseOption("--pressure", a->pressure, Dimension::kPressure);
     s.atmospheric_pressure = ParseOption("--atmospheric-pressure", a->atmospheric, Dimension::kPressure);
-    s.volume = a->volume_litres * 1e-3;  // litres: the unit table has no volume dimension
+    s.volume = ParseOption("--volume", a->volume, Dimension::kVolume);
     s.polytropic_index = a->index;
     const double travel = ParseOption("--travel", a->travel, Dimension::kLength);
     const double x = ParseOption("--compression", a->compression, Dimension::kLength);
-    if (!(a->volume_litres > 0.0 && a->volume_litres <= 100.0))
-      throw InputError("--volume-litres " + Cell(a->volume_litres) +
-                       " is outside the allowed range (0, 100] l");
+    if (!(s.volume > 0.0 && s.volume <= 0.1))
+      throw InputError("--volume " + a->volume + " is outside the allowed range (0, 100] l");
     if (!(a->index >= 1.0 && a->index <= 1.4))
       throw InputError("--polytropic-index " + Cell(a->index) + " is outside the allowed range [1, 1.4]");
     if (!(travel > 0.0 && travel <= 0.5))
@@ -79,7 +76,7 @@ void AddAirSpring(CLI::App* spring) {
     const suspension::AirSpringPoint p = at("--compression", a->compression, x);
 
     Report rep;
-    rep.title = "Air spring of " + Cell(s.effective_area * 1e4) + " cm^2, " + Cell(a->volume_litres) +
+    rep.title = "Air spring of " + Cell(s.effective_area * 1e4) + " cm^2, " + Cell(s.volume * 1e3) +
                 " l at " + Cell(s.gauge_pressure / 1e5) + " bar";
     AddSummary(rep, "Compression", x * 1000.0, "mm");
     AddSummary(rep, "Gauge pressure", p.pressure / 1e5, "bar");

@@ -32,6 +32,7 @@ enum class Dimension {
   kAngularStiffness,  ///< N m/rad
   kCorneringStiffness,  ///< N/rad
   kVoltage,           ///< V (electric supply voltage, e.g. of an EPAS motor)
+  kVolume,            ///< m^3 (gas volume of an air spring: l, cm^3)
 };
 
 /// Name of a dimension for messages, e.g. "mass".
