@@ -40,8 +40,8 @@ MemberForceCase AnalyseMemberForces(const KinematicSolver& solver, const Pose& p
   if (m.twist_beam)
     throw SolverError(
         m.label +
-        ": member forces of a twist beam are not modelled (its two halves are two bodies joined "
-        "by the beam; the solver's body is only the left half)");
+        ": a twist beam's two halves are two bodies joined by the beam (the solver's body is only the left "
+        "half): its member forces are AnalyseTwistBeamMemberForces' (twist_beam.hpp)");
   const int n = solver.size();
   const Vec3 p = pose.position;
   MatX j(n, n);

@@ -9,6 +9,7 @@
 #include "chassis/suspension/anti_roll_bar.hpp"
 #include "chassis/suspension/damper.hpp"
 #include "chassis/suspension/kinematic_solver.hpp"
+#include "chassis/suspension/twist_beam.hpp"
 #include "chassis/suspension/wheel_rate.hpp"
 
 namespace chassis::suspension {
@@ -314,10 +315,6 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
     const bool is_front = axle == &out.front;
     const AxleSuspension& p = is_front ? s.front : s.rear;
     if (!axle->kinematics) continue;
-    if (p.type == LinkageType::kTwistBeam) {
-      out.notes.push_back("the " + axle->name + " twist beam: member forces are not modelled yet");
-      continue;
-    }
     const KinematicSolver solver(BuildLinkageModel(p, axle->name));
     const AxleLoadTransfer& lt = is_front ? out.load_transfer.front : out.load_transfer.rear;
     const double w = lt.static_wheel_load;
@@ -357,9 +354,20 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
                          p.inboard_brakes, f_inner + Vec3{fx, 0, sign * dw}, 0.0});
       }
     }
+    const bool twist_beam = p.type == LinkageType::kTwistBeam;
+    // The road spring's rate: given, or from the wheel rate through the motion ratio (an equivalent spring at
+    // the wheel centre, of the wheel rate, when the file has no spring hardpoints).
+    const double spring_rate =
+        p.spring_rate ? *p.spring_rate
+        : axle->rates.spring_motion_ratio
+            ? SpringRateForWheelRate(axle->rates.wheel_rate, *axle->rates.spring_motion_ratio)
+            : axle->rates.wheel_rate;
     for (WheelLoad& load : loads) {
-      if (!IsSolidAxle(p.type)) load.right_force.reset();
-      MemberForceCase c = AnalyseMemberForces(solver, solver.DesignPose(), {}, load);
+      if (!IsSolidAxle(p.type) && !twist_beam) load.right_force.reset();
+      MemberForceCase c = twist_beam
+                              ? AnalyseTwistBeamMemberForces(solver, solver.DesignPose(), {}, load,
+                                                             spring_rate, p.beam_roll_stiffness.value_or(0.0))
+                              : AnalyseMemberForces(solver, solver.DesignPose(), {}, load);
       const MemberForce* spring = nullptr;
       for (const auto& m : c.members)
         if (m.member.find("spring") != std::string::npos && !spring) spring = &m;

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -58,6 +60,19 @@ TEST(CliExamplesSuspension, ExampleLinkageTypes) {
   EXPECT_GT(rc, 0.0);
   EXPECT_LT(rc, 310.0);  // the wheel centre height
   EXPECT_GT(leaf["axles"]["rear"]["beam_roll_stiffness_N_m_deg"].get<double>(), 0.0);
+  // The twist beam's member forces: both bushes, both springs and the beam, every case balanced.
+  const auto cases = nlohmann::json::parse(
+      Chassis("suspension " + dir + "electric.toml --ay 0.6g --json").out)["member_forces"]["rear"];
+  ASSERT_GE(cases.size(), 3u);
+  for (const auto& c : cases) {
+    EXPECT_LT(c["force_residual_N"].get<double>(), 1e-6) << c["case"];
+    EXPECT_LT(c["moment_residual_N_m"].get<double>(), 1e-6) << c["case"];
+    std::vector<std::string> names;
+    for (const auto& m : c["members"]) names.push_back(m["member"]);
+    EXPECT_EQ(names[0], "trailing arm bush") << c["case"];
+    EXPECT_EQ(names[4], "cross beam twisting moment (N m)") << c["case"];
+  }
+  EXPECT_GT(cases.back()["members"][4]["moment_N_m"].get<double>(), 0.0);  // cornering twists the beam
 }
 
 }  // namespace

@@ -237,16 +237,103 @@ TEST(TwistBeam, BadHardpointsAreClearInputErrors) {
   EXPECT_NE(ErrorOf(WithRear(stiff)).find("suspension.rear.beam_roll_stiffness"), std::string::npos);
 }
 
-// The member forces of a twist beam are not modelled: a clear error, not a wrong answer.
-TEST(TwistBeam, MemberForcesAreRefusedClearly) {
+// The single-body member forces refuse a twist beam with a pointer to the twist beam's own analysis.
+TEST(TwistBeam, SingleBodyMemberForcesReferToTheTwistBeamAnalysis) {
   const KinematicSolver solver = Solver(TwistBeam());
   try {
     (void)AnalyseMemberForces(solver, solver.DesignPose(), {},
                               WheelLoad{"at rest", {0, 0, 3000}, false, std::nullopt, 0.0});
     FAIL() << "expected a SolverError";
   } catch (const SolverError& e) {
-    EXPECT_NE(std::string(e.what()).find("not modelled"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("AnalyseTwistBeamMemberForces"), std::string::npos) << e.what();
   }
+}
+
+const MemberForce& Member(const MemberForceCase& c, const std::string& name) {
+  for (const MemberForce& m : c.members)
+    if (m.member == name) return m;
+  ADD_FAILURE() << "no member '" << name << "'";
+  return c.members.front();
+}
+
+// Both wheels loaded alike: the axle is a trailing arm about the bush line. Closed form from the moments
+// about the bush line (the fixture's spring is vertical, directly below its upper seat): S = F_z (x_C - x_P)
+// / (x_L - x_P) = F_z 0.45 / 0.40, and the bush takes F_z - S... with the signs of the forces on the axle:
+// F_z - S + B_z = 0. The beam does not twist. Exact geometry: 1e-9 relative.
+TEST(TwistBeam, MemberForcesInHeaveAreTheTrailingArmLever) {
+  const KinematicSolver solver = Solver(TwistBeam());
+  const double fz = 4000.0;
+  const MemberForceCase c =
+      AnalyseTwistBeamMemberForces(solver, solver.DesignPose(), {},
+                                   WheelLoad{"at rest", {0, 0, fz}, false, std::nullopt, 0.0}, 30e3, 20e3);
+  const double s = fz * 0.45 / 0.40;
+  EXPECT_NEAR(Member(c, "spring").axial, s, 1e-9 * s);
+  EXPECT_NEAR(Member(c, "right spring").axial, s, 1e-9 * s);
+  EXPECT_NEAR(Member(c, "trailing arm bush").force.z, s - fz, 1e-9 * s);
+  EXPECT_NEAR(Member(c, "right trailing arm bush").force.z, s - fz, 1e-9 * s);
+  EXPECT_NEAR(Member(c, "cross beam twisting moment (N m)").axial, 0.0, 1e-9 * fz);
+  EXPECT_LT(c.force_residual, 1e-9 * fz);
+  EXPECT_LT(c.moment_residual, 1e-9 * fz);
+}
+
+// Opposite loads: the roll moment M = dF (y_L - y_R) is shared by the springs and the beam in proportion to
+// their roll stiffnesses. Second method for the springs' roll stiffness: the kinematic sweep's roll motion
+// ratio, K_s = k MR_roll^2 t^2 / 2 (t the track of the patches). The beam's share K_b / (K_s + K_b) to 1e-6
+// (the sweep's motion ratio is a finite difference).
+TEST(TwistBeam, RollIsSharedBySpringsAndBeamByStiffness) {
+  const AxleSuspension axle = TwistBeam();
+  const KinematicSolver solver = Solver(axle);
+  const KinematicSweep sweep = SweepKinematics(axle, "rear");
+  ASSERT_TRUE(sweep.roll_spring_motion_ratio.has_value());
+  const double k = 30e3, track = 2.0 * 0.75, mr = *sweep.roll_spring_motion_ratio;
+  const double k_springs = k * mr * mr * track * track / 2.0;
+  const double df = 800.0;
+  for (const double k_beam : {0.0, 0.5 * k_springs, 3.0 * k_springs}) {
+    const MemberForceCase c =
+        AnalyseTwistBeamMemberForces(solver, solver.DesignPose(), {},
+                                     WheelLoad{"roll", {0, 0, df}, false, Vec3{0, 0, -df}, 0.0}, k, k_beam);
+    const double moment = df * track;
+    EXPECT_NEAR(Member(c, "cross beam twisting moment (N m)").axial / moment, k_beam / (k_springs + k_beam),
+                1e-6)
+        << "K_b = " << k_beam;
+    // The springs' antisymmetric parts carry the rest; nothing symmetric is loaded.
+    EXPECT_NEAR(Member(c, "spring").axial, -Member(c, "right spring").axial, 1e-9 * df);
+    EXPECT_LT(c.force_residual, 1e-9 * df);
+    EXPECT_LT(c.moment_residual, 1e-9 * df);
+  }
+}
+
+// Cornering with more load outside, braking in the turn, a bump on the stops: the whole axle balances (the
+// springs' heave equilibrium comes from the solver's velocities, the bushes from the statics: the residual
+// checks one against the other), the two bushes share the lateral force equally.
+TEST(TwistBeam, EveryLoadCaseBalancesTheWholeAxle) {
+  const KinematicSolver solver = Solver(TwistBeam());
+  const std::vector<WheelLoad> loads = {
+      {"cornering", {0, -3000, 4500}, false, Vec3{0, -1200, 1800}, 0.0},
+      {"braking in the turn", {-2000, -3000, 4500}, false, Vec3{-900, -1200, 1800}, 0.0},
+      {"driving", {1500, 0, 3000}, true, std::nullopt, 0.0},
+      {"bump on the stops", {0, 0, 9000}, false, std::nullopt, 2500.0}};
+  for (const WheelLoad& load : loads) {
+    const MemberForceCase c = AnalyseTwistBeamMemberForces(solver, solver.DesignPose(), {}, load, 30e3, 25e3);
+    EXPECT_LT(c.force_residual, 1e-6) << load.name;
+    EXPECT_LT(c.moment_residual, 1e-6) << load.name;
+    const double fy = load.force.y + (load.right_force ? load.right_force->y : -load.force.y);
+    EXPECT_NEAR(Member(c, "trailing arm bush").force.y, Member(c, "right trailing arm bush").force.y, 1e-9)
+        << load.name;
+    EXPECT_NEAR(2.0 * Member(c, "trailing arm bush").force.y, -fy, 1e-9) << load.name;
+  }
+}
+
+TEST(TwistBeam, MemberForcesRejectOtherLinkagesAndBadRates) {
+  const KinematicSolver twist = Solver(TwistBeam());
+  const WheelLoad load{"at rest", {0, 0, 3000}, false, std::nullopt, 0.0};
+  EXPECT_THROW((void)AnalyseTwistBeamMemberForces(twist, twist.DesignPose(), {}, load, -1.0, 0.0),
+               InputError);
+  EXPECT_THROW((void)AnalyseTwistBeamMemberForces(twist, twist.DesignPose(), {}, load, 30e3, -5.0),
+               InputError);
+  const KinematicSolver wishbone(BuildLinkageModel(testing::DoubleWishbone(), "front"));
+  EXPECT_THROW((void)AnalyseTwistBeamMemberForces(wishbone, wishbone.DesignPose(), {}, load, 30e3, 0.0),
+               InputError);
 }
 
 }  // namespace

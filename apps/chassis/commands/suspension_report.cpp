@@ -250,7 +250,7 @@ void AddAxle(Report& rep, const AxleAnalysis& a, const suspension::AxleSuspensio
       nlohmann::json members = nlohmann::json::array();
       for (const auto& m : c.members)
         members.push_back({{"member", m.member},
-                           {"axial_N", m.axial},
+                           {m.moment ? "moment_N_m" : "axial_N", m.axial},
                            {"force_N", {m.force.x, m.force.y, m.force.z}},
                            {"point_mm", {m.point.x * kMm, m.point.y * kMm, m.point.z * kMm}}});
       cases.push_back({{"case", c.load.name},

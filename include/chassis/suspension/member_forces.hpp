@@ -40,6 +40,7 @@ struct MemberForce {
   double axial = 0.0;  ///< N: tension positive for links; compression positive for springs; |force| otherwise
   Vec3 force;          ///< N, the force of the member on the carrier (or axle)
   Vec3 point;          ///< m, where it acts
+  bool moment = false;  ///< true: `axial` is a moment in N m (a twist beam's cross beam) and `force` is zero
 };
 
 struct MemberForceCase {
@@ -51,7 +52,7 @@ struct MemberForceCase {
 
 /// The member forces of one load case at a solved pose (usually design).
 /// @throws chassis::SolverError when the members cannot carry the load (a singular system: a locked linkage)
-///         or for a twist beam, whose member forces are not modelled
+///         or for a twist beam (AnalyseTwistBeamMemberForces in twist_beam.hpp takes both halves and the beam)
 MemberForceCase AnalyseMemberForces(const KinematicSolver& solver, const Pose& pose,
                                     const KinematicInputs& in, const WheelLoad& load);
 

@@ -16,6 +16,7 @@
 
 #include "chassis/suspension/corner_geometry.hpp"
 #include "chassis/suspension/kinematic_solver.hpp"
+#include "chassis/suspension/member_forces.hpp"
 
 namespace chassis::suspension {
 
@@ -33,5 +34,31 @@ Twist TwistBeamRightHalfRate(const KinematicSolver& solver, const Pose& pose, co
 /// @throws chassis::SolverError when the velocity analysis is singular; InputError for another linkage
 std::optional<RollCentre> RollCentreOfTwistBeam(const KinematicSolver& solver, const Pose& pose,
                                                 const KinematicInputs& in);
+
+/// The forces in the members of a twist-beam axle for tyre forces on both wheels (`load.force` on the left,
+/// `load.right_force` on the right, or the left one mirrored), at a solved pose, in the small-displacement
+/// sense of AnalyseMemberForces. The axle (both halves and the beam) is one system on two bushes, two springs
+/// and the beam's own torsion, so:
+/// - heave (both arms about the bush line; the beam does not twist): the virtual work of the tyre forces in
+/// the
+///   heave mode equals that of the springs, Q_h = (S_L + S_R) c_h, c_h the springs' compression per unit
+///   heave;
+/// - roll (opposite wheel travel): the springs and the beam share the roll by their stiffnesses. With the
+///   springs' antisymmetric part S_L - S_R = 2 k c_r rho and the beam's generalised force K_rho rho,
+///   K_rho = K_b (dphi/drho)^2 (phi the axle's roll angle, K_b in N m/rad), Q_r = (S_L - S_R) c_r + K_rho
+///   rho, so S_L - S_R = 2 k c_r Q_r / (2 k c_r^2 + K_rho);
+/// - the bushes (each a ball joint at its pivot, x, y, z) take the rest of the six equations of the whole
+/// axle,
+///   the lateral force shared equally by the two (identical) bushes.
+/// Reported: each bush, each spring (compression positive), the roll moment the beam carries (N m, about the
+/// roll axis: "cross beam twisting moment"), and any bump stop; the residuals are those of the whole axle.
+/// An anti-roll bar, as for the other linkages, is not among the members.
+/// @param spring_rate          k of each road spring, N/m, > 0
+/// @param beam_roll_stiffness  K_b, N m/rad of axle roll, >= 0 (0: the springs carry all the roll)
+/// @throws chassis::InputError when the linkage is not a twist beam or a rate is out of range;
+///         chassis::SolverError when the springs do not work in heave or roll (c_h or c_r zero)
+MemberForceCase AnalyseTwistBeamMemberForces(const KinematicSolver& solver, const Pose& pose,
+                                             const KinematicInputs& in, const WheelLoad& load,
+                                             double spring_rate, double beam_roll_stiffness);
 
 }  // namespace chassis::suspension
