@@ -7,12 +7,25 @@ foreach(domain IN LISTS CHASSIS_DOMAINS)
   list(APPEND CHASSIS_SOURCES ${domain_sources})
 endforeach()
 
-# The AVX2 and AVX-512 copies of the Magic Formula batch kernel (src/tyre/kernel_isa.hpp): x86-64 with GCC or
-# clang only, where the kernel chooses one at run time by the processor. No contraction, so that they give the
-# baseline copy's bits.
+# The AVX2 and AVX-512 copies of the Magic Formula batch kernel (src/tyre/kernel_isa.hpp): 64-bit x86 compilers
+# that take the flags, where the kernel chooses one at run time by the processor. Every file that compiles the
+# kernel's fast functions does so without contraction, so that the copies give the same bits (a fused
+# multiply-add would round differently); tests/CMakeLists.txt does the same for the tests that include them.
+include(CheckCXXCompilerFlag)
 set(avx2_kernel ${CMAKE_CURRENT_SOURCE_DIR}/tyre/magic_formula_kernel_avx2.cpp)
 set(avx512_kernel ${CMAKE_CURRENT_SOURCE_DIR}/tyre/magic_formula_kernel_avx512.cpp)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+set(CHASSIS_AVX_KERNELS OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SIZEOF_VOID_P EQUAL 8)
+  check_cxx_compiler_flag("-mavx2" CHASSIS_CXX_HAS_MAVX2)
+  check_cxx_compiler_flag("-mavx512f -mavx512dq" CHASSIS_CXX_HAS_MAVX512)
+  if(CHASSIS_CXX_HAS_MAVX2 AND CHASSIS_CXX_HAS_MAVX512)
+    set(CHASSIS_AVX_KERNELS ON)
+  endif()
+endif()
+set(CHASSIS_AVX_KERNELS ${CHASSIS_AVX_KERNELS} CACHE INTERNAL "the AVX copies of the Magic Formula kernel are built")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/tyre/magic_formula_kernel.cpp PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off")
+if(CHASSIS_AVX_KERNELS)
   set_source_files_properties(${avx2_kernel} PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   set_source_files_properties(${avx512_kernel} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-ffp-contract=off")
 else()
@@ -31,5 +44,6 @@ target_link_libraries(chassis PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen B
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(chassis PRIVATE PkgConfig::FFTW3)
-target_compile_definitions(chassis PRIVATE CHASSIS_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(chassis PRIVATE CHASSIS_VERSION="${PROJECT_VERSION}"
+                           $<$<BOOL:${CHASSIS_AVX_KERNELS}>:CHASSIS_HAVE_AVX_KERNELS=1>)
 chassis_set_options(chassis)

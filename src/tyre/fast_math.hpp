@@ -13,10 +13,11 @@
 // 1.5 2^52, whose low bits then hold k mod 4) and r computed with pi/2 split in a 33-bit head (k times it is
 // exact for |k| < 2^20) and a tail; then the Taylor series of sin r to r^15 and cos r to r^16 on |r| <= pi/4
 // (remainders below 5e-17 and 3e-18), and the quadrant k mod 4. sin and cos: the same on half turns, one series
-// (see FastSinReduced). The reductions are accurate for |x| < 1e5;
+// (see FastSinReduced). The reductions are accurate for |x| < 1e5 (relative error a few ulp, except next to a
+// zero of sin, cos or a pole of tan, where the head and tail of pi/2, together 7e-27 short, leave an absolute
+// error of about 1e-26 (1 + |k|));
 // beyond it, and for NaN, the callers use the C library. exp and log: see FastExpReduced and FastLogReduced.
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -34,6 +35,14 @@ inline constexpr double kFastTrigLimit = 1e5;  // |x| below which the reduced fo
 inline constexpr std::int64_t kSignBit = INT64_MIN;
 inline constexpr std::int64_t kMagnitudeBits = INT64_MAX;
 
+// std::bit_cast without its function template: instantiated for the vector types in an AVX copy, an unoptimised
+// build would emit it as a weak symbol compiled with AVX instructions (kernel_isa.hpp); the builtin emits none,
+// and this wrapper lives in the copy's own namespace.
+template <class To, class From>
+inline To BitCast(const From& from) {
+  return __builtin_bit_cast(To, from);
+}
+
 /// Bit-level access for a floating type: its integer twin (signed and unsigned), and masks (all ones or zero)
 /// from comparisons.
 template <class F>
@@ -43,8 +52,8 @@ template <>
 struct FloatTraits<double> {
   using Int = std::int64_t;
   using UInt = std::uint64_t;
-  static Int Bits(double x) { return std::bit_cast<Int>(x); }
-  static double FromBits(Int i) { return std::bit_cast<double>(i); }
+  static Int Bits(double x) { return BitCast<Int>(x); }
+  static double FromBits(Int i) { return BitCast<double>(i); }
   static Int Mask(bool condition) { return -static_cast<Int>(condition); }
   static double Splat(double c) { return c; }
 };
@@ -153,7 +162,7 @@ inline F SelectNegate(const F& a, const F& b, const I& pick_b, const I& negate) 
 // sin and cos on half turns, one series for both: x = k pi + r for sin, x = (k + 1/2) pi + r for cos, with k
 // rounded by the shift (its low bit is the parity of k) and pi split as pi/2 above, |r| <= pi/2 (+ rounding);
 // then sin x = (-1)^k sin r and cos x = (-1)^(k+1) sin r, sin r by its odd Taylor series to r^21 (remainder
-// below 1.2e-18 at pi/2). One series of eleven terms where the quarter-turn reduction needs both the sine and
+// about 1.3e-18 at pi/2). One series of eleven terms where the quarter-turn reduction needs both the sine and
 // cosine series (seventeen) and a selection.
 inline constexpr double kInvPi = 0.3183098861837907;
 inline constexpr double kPiHead = 2.0 * kHalfPiHead;  // exact: the same 33 significant bits
@@ -214,7 +223,7 @@ inline void FastTanCosReduced(const F& x, F& tan_x, F& cos_x) {
 
 // exp: x = k ln2 + r with k the nearest integer to x/ln2 (the rounding shift again: the low bits of the
 // shifted value are 2^51 + k) and r computed with ln2 split in a head whose multiples by |k| < 2^11 are exact
-// and a tail; e^r by its Taylor series to r^13 on |r| <= ln2/2 (remainder below 4e-18), times 2^k put in the
+// and a tail; e^r by its Taylor series to r^13 on |r| <= ln2/2 (remainder below 5e-18), times 2^k put in the
 // exponent bits. For |x| < kFastExpLimit, where 2^k is a normal number; beyond it, and for NaN, the callers
 // use the C library.
 inline constexpr double kLn2Head = 6.93147180369123816490e-01;  // ln 2 to 32 significant bits
@@ -253,7 +262,7 @@ inline F FastLogReduced(const F& x) {
   using T = FloatTraits<F>;
   const auto bits = T::Bits(x);
   // The biased exponent as a double, exactly: its integer in the low bits of 2^52 (x > 0, so no sign bit).
-  const auto biased = std::bit_cast<decltype(bits)>(std::bit_cast<typename T::UInt>(bits) >> 52);
+  const auto biased = BitCast<decltype(bits)>(BitCast<typename T::UInt>(bits) >> 52);
   F e = T::FromBits(biased | T::Bits(T::Splat(kTwoTo52))) - (kTwoTo52 + static_cast<double>(kExponentBias));
   F m = T::FromBits((bits & kMantissaBits) | kOneBits);  // in [1, 2)
   const auto high = T::Mask(m > kSqrtTwo);

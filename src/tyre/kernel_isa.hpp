@@ -7,14 +7,19 @@
 // set, so no two copies share a symbol: a function compiled with AVX2 instructions cannot be picked by the
 // linker for the baseline copy.
 //
-// Every copy is compiled without floating-point contraction (-ffp-contract=off for the AVX files; the
-// baseline has no fused multiply-add), so all perform the same IEEE operations in the same order and give the
-// same bits: a batch result does not depend on the machine it ran on (magic_formula_isa_test.cpp).
-
-// x86-64 builds with GCC or clang have the AVX copies (src/CMakeLists.txt compiles them on the same
-// condition).
-#if defined(__x86_64__) && defined(__GNUC__)
-#define CHASSIS_HAVE_AVX_KERNELS 1
+// Every file that compiles these headers, in the library and in the tests, is compiled without floating-point
+// contraction (-ffp-contract=off, src/CMakeLists.txt and tests/CMakeLists.txt), so every copy performs the same
+// IEEE operations in the same order: on one machine the copies give the same values (magic_formula_isa_test.cpp;
+// the sign of a NaN may differ, and lanes outside the fast functions' ranges, like the last n mod 8 points, use
+// the C library, which glibc may itself choose by processor).
+//
+// CHASSIS_HAVE_AVX_KERNELS comes from the build (src/CMakeLists.txt), which compiles the AVX files only for
+// x86-64 compilers that take -mavx2 and -mavx512f; the check below catches a build that disagrees.
+#if defined(CHASSIS_HAVE_AVX_KERNELS) && !defined(__x86_64__)
+#error "CHASSIS_HAVE_AVX_KERNELS is set for a target that is not x86-64"
+#endif
+#if (defined(CHASSIS_KERNEL_AVX2) || defined(CHASSIS_KERNEL_AVX512)) && !defined(CHASSIS_HAVE_AVX_KERNELS)
+#error "an AVX copy of the kernel is compiled but CHASSIS_HAVE_AVX_KERNELS is not set"
 #endif
 
 #if defined(CHASSIS_KERNEL_AVX512)

@@ -10,7 +10,6 @@
 // the baseline copy, four in the AVX2 copy and eight (one register) in the AVX-512 copy. Vectors wider than
 // the instruction set are lowered to slow scalar code by GCC, so each copy uses its own width.
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -37,8 +36,8 @@ template <>
 struct FloatTraits<LaneVector> {
   using Int = LaneIntVector;
   using UInt = LaneUIntVector;
-  static Int Bits(const LaneVector& x) { return std::bit_cast<Int>(x); }
-  static LaneVector FromBits(const Int& i) { return std::bit_cast<LaneVector>(i); }
+  static Int Bits(const LaneVector& x) { return BitCast<Int>(x); }
+  static LaneVector FromBits(const Int& i) { return BitCast<LaneVector>(i); }
   static Int Mask(const Int& condition) { return condition; }  // vector comparisons give -1 (true) or 0
   static LaneVector Splat(double c) { return LaneVector{} + c; }
 };
@@ -139,7 +138,7 @@ inline double Abs(double x) { return std::fabs(x); }
 inline double Pow(double x, double y) { return std::pow(x, y); }
 inline double PowUnlessOne(double x, double y) { return x == 1.0 ? 1.0 : std::pow(x, y); }  // pow(1, y) = 1
 inline double Sign(double x) { return x < 0.0 ? -1.0 : 1.0; }  // sgn with sgn(0) = +1
-inline double MinOne(double x) { return std::min(1.0, x); }    // x < 1 ? x : 1 (NaN gives 1)
+inline double MinOne(double x) { return x < 1.0 ? x : 1.0; }  // NaN gives 1
 inline double OrIfZero(double x, double other) { return x != 0.0 ? x : other; }
 inline bool AnyNonZero(double x) { return x != 0.0; }
 
@@ -253,18 +252,30 @@ inline Lanes Log(const Lanes& a) {
       [](double x) { return std::log(x); });
 }
 // x^y = e^(y log x) for x > 0 (fast_math_test.cpp bounds its error); x <= 0 and the like from <cmath>.
+// x^y = e^(y log x) where both reductions apply (x positive and normal, |y log x| < kFastExpLimit); every other
+// lane from <cmath>'s pow, which has the special values (x <= 0, overflow, underflow). fast_math_test.cpp bounds
+// the error.
 inline Lanes Pow(const Lanes& a, double y) {
-  return Reduced(
-      a, [y](const LaneVector& x) { return FastExpReduced(FastLogReduced(x) * y); }, kFastLogMin, kFastLogMax,
-      kLogSafeArgument, [y](double x) { return std::pow(x, y); });
-}
-inline Lanes PowUnlessOne(const Lanes& a, double y) {
-  Lanes r = Pow(a, y);
-  for (int i = 0; i < kLanes; ++i) {
-    if (a.Get(i) == 1.0) r.Set(i, 1.0);
+  Lanes r;
+  LaneIntVector outside{};
+  for (int k = 0; k < kParts; ++k) {
+    const LaneVector& x = a.part[k];
+    const LaneIntVector log_ok = (x > kFastLogMin) & (x < kFastLogMax);
+    const LaneVector exponent = FastLogReduced(Select(LaneTraits::Splat(kLogSafeArgument), x, log_ok)) * y;
+    const LaneIntVector ok = log_ok & (exponent > -kFastExpLimit) & (exponent < kFastExpLimit);
+    outside |= ~ok;
+    r.part[k] = FastExpReduced(Select(LaneTraits::Splat(kExpSafeArgument), exponent, ok));
+  }
+  if (AnyLane(outside)) {
+    for (int i = 0; i < kLanes; ++i) {
+      const double x = a.Get(i);
+      if (!FastLogInRange(x) || !FastExpInRange(FastLogReduced(x) * y)) r.Set(i, std::pow(x, y));
+    }
   }
   return r;
 }
+// log 1 = 0 exactly, so Pow already gives 1^y = 1.
+inline Lanes PowUnlessOne(const Lanes& a, double y) { return Pow(a, y); }
 inline Lanes Atan(const Lanes& a) {
   return Both(a, [](const LaneVector& x) { return FastAtanT(x); });
 }

@@ -16,13 +16,14 @@ void MagicFormulaKernel(const MagicFormulaParams& p, const MfPoint& x, bool comb
   out.mux = r[6], out.muy = r[7], out.trail = r[8], out.mzr = r[9], out.kxk = r[10], out.kya = r[11];
 }
 
-void baseline::LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
+void LockstepKernelBaseline(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
                               MfLaneForces& out) {
   EvaluateLanes(p, x, combined, out);
 }
 
 bool Avx2KernelAvailable() {
 #if defined(CHASSIS_HAVE_AVX_KERNELS)
+  __builtin_cpu_init();  // in case the first batch runs before libgcc has read the processor
   static const bool available = __builtin_cpu_supports("avx2");
   return available;
 #else
@@ -32,6 +33,7 @@ bool Avx2KernelAvailable() {
 
 bool Avx512KernelAvailable() {
 #if defined(CHASSIS_HAVE_AVX_KERNELS)
+  __builtin_cpu_init();
   static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
   return available;
 #else
@@ -48,10 +50,10 @@ struct KernelChoice {
 
 KernelChoice ChooseKernel() {
 #if defined(CHASSIS_HAVE_AVX_KERNELS)
-  if (Avx512KernelAvailable()) return {&avx512::LockstepKernel, "avx512"};
-  if (Avx2KernelAvailable()) return {&avx2::LockstepKernel, "avx2"};
+  if (Avx512KernelAvailable()) return {&LockstepKernelAvx512, "avx512"};
+  if (Avx2KernelAvailable()) return {&LockstepKernelAvx2, "avx2"};
 #endif
-  return {&baseline::LockstepKernel, "baseline"};
+  return {&LockstepKernelBaseline, "baseline"};
 }
 
 const KernelChoice& Chosen() {

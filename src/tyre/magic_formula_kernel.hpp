@@ -44,18 +44,13 @@ struct MfLaneForces {
 void MagicFormulaKernelLanes(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
                              MfLaneForces& out);
 
-/// The copies MagicFormulaKernelLanes chooses from (kernel_isa.hpp), for the tests that compare them.
+/// The copies MagicFormulaKernelLanes chooses from (kernel_isa.hpp), for the tests that compare them. Declared
+/// here, outside the copies' inline namespaces, under names of their own.
 using LanesKernelFunction = void (*)(const MagicFormulaParams&, const MfLanePoints&, bool, MfLaneForces&);
-namespace baseline {
-void LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
-}
+void LockstepKernelBaseline(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
 #if defined(CHASSIS_HAVE_AVX_KERNELS)
-namespace avx2 {
-void LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
-}
-namespace avx512 {
-void LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
-}
+void LockstepKernelAvx2(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
+void LockstepKernelAvx512(const MagicFormulaParams& p, const MfLanePoints& x, bool combined, MfLaneForces& out);
 #endif
 /// Whether this build has the copy for the instruction set and the processor can run it.
 bool Avx2KernelAvailable();

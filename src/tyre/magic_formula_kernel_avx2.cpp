@@ -10,7 +10,7 @@
 
 namespace chassis::tyre::detail {
 
-void avx2::LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
+void LockstepKernelAvx2(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
                           MfLaneForces& out) {
   EvaluateLanes(p, x, combined, out);
 }

@@ -10,7 +10,7 @@
 
 namespace chassis::tyre::detail {
 
-void avx512::LockstepKernel(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
+void LockstepKernelAvx512(const MagicFormulaParams& p, const MfLanePoints& x, bool combined,
                             MfLaneForces& out) {
   EvaluateLanes(p, x, combined, out);
 }

@@ -15,3 +15,12 @@ if(Python3_Interpreter_FOUND)
 else()
   message(STATUS "python3 not found: tyre.mf61_reference_csv is not run")
 endif()
+
+# The tests of the batch kernel's fast functions and of its per-instruction-set copies compile those functions
+# themselves: without contraction, as the library does (src/tyre/kernel_isa.hpp), and knowing whether the library
+# has the AVX copies.
+set(kernel_tests ${PROJECT_SOURCE_DIR}/tests/tyre/fast_math_test.cpp ${PROJECT_SOURCE_DIR}/tests/tyre/magic_formula_isa_test.cpp)
+set_source_files_properties(${kernel_tests} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+if(CHASSIS_AVX_KERNELS)
+  set_source_files_properties(${kernel_tests} PROPERTIES COMPILE_DEFINITIONS "CHASSIS_HAVE_AVX_KERNELS=1")
+endif()

@@ -61,7 +61,7 @@ TEST(FastMath, SinCosTanWithinFourUlpOfTheLibrary) {
 
 TEST(FastMath, ExpAndLogWithinFourUlpOfTheLibrary) {
   std::mt19937_64 rng(13);
-  std::uniform_real_distribution<double> argument(-700.0, 700.0), small(-2.0, 2.0), exponent(-300.0, 300.0);
+  std::uniform_real_distribution<double> argument(-707.9, 707.9), small(-2.0, 2.0), exponent(-300.0, 300.0);
   double worst_exp = 0.0, worst_log = 0.0;
   for (int i = 0; i < 400000; ++i) {
     const double x = i % 2 == 0 ? argument(rng) : small(rng);
@@ -103,16 +103,33 @@ TEST(FastMath, PowThroughExpAndLog) {
       ASSERT_NEAR(r.Get(l), expected, 1e-14 * expected) << x.Get(l) << "^" << y;
     }
   }
-  // Arguments outside log's range take the library's pow, lane by lane; 1 to any power is 1 in PowUnlessOne.
-  const double values[] = {-8.0, 0.0, 2.0, 1.0, std::numeric_limits<double>::infinity(), 0.5, 1e-310, 3.0};
-  for (int l = 0; l < kLanes; ++l) x.Set(l, values[l % 8]);
-  const Lanes r = Pow(x, 3.0), one = PowUnlessOne(x, 0.37);
-  for (int l = 0; l < kLanes; ++l) {
-    if (!FastLogInRange(x.Get(l))) {
-      EXPECT_EQ(r.Get(l), std::pow(x.Get(l), 3.0)) << l;
-    }
+  // Arguments outside log's range, and results outside exp's (|y log x| >= 708: overflow, underflow, subnormal),
+  // take the library's pow, lane by lane, beside ordinary lanes; 1 to any power is exactly 1.
+  const double inf = std::numeric_limits<double>::infinity();
+  const struct {
+    double x, y;
+  } cases[] = {{-8.0, 3.0}, {0.0, 3.0},   {20.0, 240.0},  {1e-200, 2.0}, {inf, 3.0},
+               {0.5, 1074.0}, {1e-310, 3.0}, {2.0, 1023.9}, {1.0, 0.37},  {2.0, -1070.0}};
+  for (const auto& c : cases) {
+    for (int l = 0; l < kLanes; ++l) x.Set(l, l == 3 ? c.x : 1.7);
+    const Lanes r = Pow(x, c.y);
+    EXPECT_EQ(r.Get(3), std::pow(c.x, c.y)) << c.x << "^" << c.y;
+    // The ordinary lanes to about |y log x| ulp (above): 4.5e-16 |y log x| relative.
+    const double expected = std::pow(1.7, c.y);
+    EXPECT_NEAR(r.Get(0), expected, 4.5e-16 * std::max(1.0, std::fabs(c.y * std::log(1.7))) * expected)
+        << "1.7^" << c.y << " beside " << c.x;
   }
-  EXPECT_EQ(one.Get(3), 1.0);
+}
+
+TEST(FastMath, SinCosNearTheirZerosWithinAnAbsoluteBound) {
+  // Near a zero the relative error is large: pi/2 is carried as head + tail, 7e-27 short of pi/2, so the
+  // reduced argument r = x - k pi/2 is off by about 7e-27 |k|, an absolute error well below 1e-20 for |x| < 1e4.
+  for (int k = -3000; k <= 3000; ++k) {
+    const double x = k * 3.141592653589793;  // next to k pi
+    ASSERT_NEAR(FastSin(x), std::sin(x), 1e-20) << "k = " << k;
+    const double y = (k + 0.5) * 3.141592653589793;  // next to (k + 1/2) pi
+    ASSERT_NEAR(FastCos(y), std::cos(y), 1e-20) << "k = " << k;
+  }
 }
 
 TEST(FastMath, VectorLanesGiveTheScalarFormsBits) {

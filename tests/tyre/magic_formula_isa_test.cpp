@@ -44,15 +44,17 @@ void ExpectSameAsBaseline(LanesKernelFunction kernel, const char* name) {
       }
       for (const bool combined : {true, false}) {
         MfLaneForces expected, actual;
-        baseline::LockstepKernel(p, x, combined, expected);
+        LockstepKernelBaseline(p, x, combined, expected);
         kernel(p, x, combined, actual);
-        const double* e = &expected.fx[0];
-        const double* a = &actual.fx[0];
-        for (std::size_t k = 0; k < sizeof(MfLaneForces) / sizeof(double); ++k) {
-          ASSERT_TRUE(SameBits(a[k], e[k]))
-              << name << " differs from the baseline in " << file << " group " << group << " result "
-              << k / kLanes << " lane " << k % kLanes << ": " << a[k] << " vs " << e[k];
+        // The structure is all doubles: as arrays, the whole of it.
+        double e[sizeof(MfLaneForces) / sizeof(double)], a[sizeof e / sizeof(double)];
+        std::memcpy(e, &expected, sizeof e);
+        std::memcpy(a, &actual, sizeof a);
+        for (std::size_t k = 0; k < sizeof e / sizeof(double); ++k) {
           ASSERT_FALSE(std::isnan(e[k])) << file << " group " << group << " result " << k / kLanes;
+          ASSERT_TRUE(SameBits(a[k], e[k])) << name << " differs from the baseline in " << file << " group "
+                                            << group << " result " << k / kLanes << " lane " << k % kLanes << ": "
+                                            << a[k] << " vs " << e[k];
         }
       }
     }
@@ -67,8 +69,8 @@ TEST(MagicFormulaIsa, EveryCopyTheProcessorRunsGivesTheBaselineBits) {
     bool available;
     LanesKernelFunction kernel;
   };
-  const Copy copies[] = {{"avx2", Avx2KernelAvailable(), &avx2::LockstepKernel},
-                         {"avx512", Avx512KernelAvailable(), &avx512::LockstepKernel}};
+  const Copy copies[] = {{"avx2", Avx2KernelAvailable(), &LockstepKernelAvx2},
+                         {"avx512", Avx512KernelAvailable(), &LockstepKernelAvx512}};
   int compared = 0;
   for (const Copy& copy : copies) {
     if (!copy.available) continue;
