@@ -36,8 +36,8 @@ std::optional<RollCentre> RollCentreOfTwistBeam(const KinematicSolver& solver, c
                                                 const KinematicInputs& in);
 
 /// The forces in the members of a twist-beam axle for tyre forces on both wheels (`load.force` on the left,
-/// `load.right_force` on the right, or the left one mirrored), at a solved pose, in the small-displacement
-/// sense of AnalyseMemberForces. The axle (both halves and the beam) is one system on two bushes, two springs
+/// `load.right_force` on the right, or the left one mirrored), at a solved pose symmetric in roll (the design
+/// pose, or one in heave), in the small-displacement sense of AnalyseMemberForces. The axle (both halves and the beam) is one system on two bushes, two springs
 /// and the beam's own torsion, so:
 /// - heave (both arms about the bush line; the beam does not twist): the virtual work of the tyre forces in
 /// the
