@@ -2,11 +2,15 @@
 // Linkages shared by the suspension tests: plausible hardpoints of a mid-size car's corners (left side, ISO
 // 8855, x = 0 at the front axle, ground at z = 0), and two special geometries with closed-form answers.
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <string>
+#include <vector>
 
 #include "chassis/core/constants.hpp"
 #include "chassis/mechanics/vehicle.hpp"
+#include "chassis/suspension/kinematic_solver.hpp"
 #include "chassis/suspension/suspension_parameters.hpp"
 
 namespace chassis::suspension::testing {
@@ -93,6 +97,28 @@ inline mechanics::Vehicle TestVehicle() {
   v.dimensions.track_front = 1.52;
   v.dimensions.track_rear = 1.50;
   return v;
+}
+
+/// Second method for the analytic Jacobian: central differences of the residual in the same increments that
+/// Newton uses (dp, dw, and the crank or heave angle where the linkage has one). Step 1e-6 (m or rad):
+/// truncation error ~h^2 times the third derivative ~ 1e-12, rounding ~1e-16/h ~ 1e-10; the tolerance 1e-7
+/// covers both with margin.
+inline void ExpectJacobianMatchesDifferences(const KinematicSolver& solver, const Pose& pose,
+                                             const KinematicInputs& in) {
+  const int n = solver.size();
+  std::vector<double> j(n * n), plus(n), minus(n), delta(n, 0.0);
+  solver.Jacobian(pose, in, j.data());
+  const double h = 1e-6;
+  for (int col = 0; col < n; ++col) {
+    delta.assign(n, 0.0);
+    delta[col] = h;
+    solver.Residual(solver.Perturb(pose, delta.data()), in, plus.data());
+    delta[col] = -h;
+    solver.Residual(solver.Perturb(pose, delta.data()), in, minus.data());
+    for (int row = 0; row < n; ++row)
+      EXPECT_NEAR(j[row * n + col], (plus[row] - minus[row]) / (2.0 * h), 1e-7)
+          << solver.model().label << " row " << row << " column " << col;
+  }
 }
 
 }  // namespace chassis::suspension::testing

@@ -20,24 +20,7 @@ KinematicSolver Solver(const AxleSuspension& s, const std::string& axle = "rear"
   return KinematicSolver(BuildLinkageModel(s, axle));
 }
 
-// Central differences of the residual against the analytic Jacobian (as in kinematic_solver_test.cpp).
-void ExpectJacobianMatchesDifferences(const KinematicSolver& solver, const Pose& pose,
-                                      const KinematicInputs& in) {
-  const int n = solver.size();
-  std::vector<double> j(n * n), plus(n), minus(n), delta(n, 0.0);
-  solver.Jacobian(pose, in, j.data());
-  const double h = 1e-6;
-  for (int col = 0; col < n; ++col) {
-    delta.assign(n, 0.0);
-    delta[col] = h;
-    solver.Residual(solver.Perturb(pose, delta.data()), in, plus.data());
-    delta[col] = -h;
-    solver.Residual(solver.Perturb(pose, delta.data()), in, minus.data());
-    for (int row = 0; row < n; ++row)
-      EXPECT_NEAR(j[row * n + col], (plus[row] - minus[row]) / (2.0 * h), 1e-7)
-          << solver.model().label << " row " << row << " column " << col;
-  }
-}
+using testing::ExpectJacobianMatchesDifferences;
 
 AxleSuspension TrailingArm(double skew) {
   AxleSuspension s = Base(skew == 0.0 ? LinkageType::kTrailingArm : LinkageType::kSemiTrailingArm);

@@ -34,25 +34,7 @@ AxleSuspension TwistBeam() {
 
 KinematicSolver Solver(const AxleSuspension& s) { return KinematicSolver(BuildLinkageModel(s, "rear")); }
 
-// Second method for the analytic Jacobian: central differences of the residual in Newton's increments (dp,
-// dw, dtheta). h = 1e-6: truncation ~h^2 |Phi'''| ~ 1e-12, rounding ~1e-16 / h ~ 1e-10; tolerance 1e-7.
-void ExpectJacobianMatchesDifferences(const KinematicSolver& solver, const Pose& pose,
-                                      const KinematicInputs& in) {
-  const int n = solver.size();
-  std::vector<double> j(n * n), plus(n), minus(n), delta(n, 0.0);
-  solver.Jacobian(pose, in, j.data());
-  const double h = 1e-6;
-  for (int col = 0; col < n; ++col) {
-    delta.assign(n, 0.0);
-    delta[col] = h;
-    solver.Residual(solver.Perturb(pose, delta.data()), in, plus.data());
-    delta[col] = -h;
-    solver.Residual(solver.Perturb(pose, delta.data()), in, minus.data());
-    for (int row = 0; row < n; ++row)
-      EXPECT_NEAR(j[row * n + col], (plus[row] - minus[row]) / (2.0 * h), 1e-7)
-          << "row " << row << " column " << col;
-  }
-}
+using testing::ExpectJacobianMatchesDifferences;
 
 TEST(TwistBeam, SevenCoordinatesTwoTravelInputs) {
   const KinematicSolver solver = Solver(TwistBeam());
