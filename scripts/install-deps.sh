@@ -6,7 +6,7 @@ packages=(
   g++ cmake ninja-build pkg-config ccache git python3
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libeigen3-dev libboost-dev
-  libfftw3-dev
+  libfftw3-dev libsndfile1-dev libspectra-dev calculix-ccx
   libgtest-dev libgmock-dev libbenchmark-dev
   libjs-chart.js chromium
 )

@@ -1,6 +1,6 @@
 # The library: one target, chassis::chassis. Each domain folder holds one concept per file; the sources are
 # gathered per domain, in the order of their one-way dependencies (docs/architecture.md).
-set(CHASSIS_DOMAINS core tyre mechanics steering suspension ride structures io)
+set(CHASSIS_DOMAINS core tyre mechanics steering suspension ride structures nvh io)
 set(CHASSIS_SOURCES)
 foreach(domain IN LISTS CHASSIS_DOMAINS)
   file(GLOB domain_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${domain}/*.cpp)
@@ -44,6 +44,10 @@ target_link_libraries(chassis PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen B
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(chassis PRIVATE PkgConfig::FFTW3)
+# libsndfile (WAV and FLAC recordings, nvh domain): private as well. Spectra (sparse eigenvalues of the structures
+# domain) is header-only over Eigen, in /usr/include/Spectra from Debian's libspectra-dev.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+target_link_libraries(chassis PRIVATE PkgConfig::SNDFILE)
 target_compile_definitions(chassis PRIVATE CHASSIS_VERSION="${PROJECT_VERSION}"
                            $<$<BOOL:${CHASSIS_AVX_KERNELS}>:CHASSIS_HAVE_AVX_KERNELS=1>)
 chassis_set_options(chassis)
