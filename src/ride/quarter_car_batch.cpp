@@ -8,7 +8,7 @@
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
-#include "linear_step.hpp"
+#include "quarter_car_exact.hpp"
 
 namespace chassis::ride {
 namespace {
@@ -86,18 +86,8 @@ std::vector<QuarterCarBatchResult> SimulateQuarterCarBatch(const std::vector<Qua
     throw InputError("substeps " + std::to_string(o.substeps) + " is outside [1, 100]");
   if (!(o.settle_time >= 0.0) || !std::isfinite(o.settle_time))
     throw InputError("settling time " + text::FormatNumber(o.settle_time) + " s must be >= 0");
-  const double end = road.start + ProfileLength(road);
-  if (!(o.start_distance >= road.start && o.start_distance < end))
-    throw InputError("start distance " + text::FormatNumber(o.start_distance) + " m is outside the road [" +
-                     text::FormatNumber(road.start) + ", " + text::FormatNumber(end) + ") m");
-  if (!(o.duration >= 0.0) || !std::isfinite(o.duration))
-    throw InputError("duration " + text::FormatNumber(o.duration) + " s must be >= 0 (0: to the end of the road)");
-  const double duration = o.duration > 0.0 ? o.duration : (end - o.start_distance) / o.speed;
-  if (!(duration > o.settle_time))
-    throw InputError("the run of " + text::FormatNumber(duration) + " s is not longer than the settling time of " +
-                     text::FormatNumber(o.settle_time) + " s");
+  const auto [duration, samples] = detail::CheckRunLength(road, o);
   const double sample_dt = 1.0 / o.output_rate;
-  const auto samples = static_cast<std::size_t>(std::floor(duration * o.output_rate + 1e-9)) + 1;
   const double steps = static_cast<double>(samples - 1) * o.substeps;
   if (steps > 2e8 || steps * static_cast<double>(variants.size()) > 1e11)
     throw InputError("the batch needs more than 1e11 variant-steps (or one run more than 2e8 steps): fewer "
@@ -130,18 +120,7 @@ std::vector<QuarterCarBatchResult> SimulateQuarterCarBatch(const std::vector<Qua
       const QuarterCarParameters& p = variants[first + std::min<std::size_t>(static_cast<std::size_t>(l), lanes - 1)];
       const double c = p.damping, ms = p.sprung_mass, mu = p.unsprung_mass, ks = p.spring_stiffness,
                    kt = p.tyre_stiffness, ct = p.tyre_damping;
-      detail::SquareMatrix<6> f = detail::SquareMatrix<6>::Zero();
-      f(0, 2) = f(1, 3) = f(4, 5) = 1.0;
-      f(2, 0) = -ks / ms;
-      f(2, 1) = ks / ms;
-      f(2, 2) = -c / ms;
-      f(2, 3) = c / ms;
-      f(3, 0) = ks / mu;
-      f(3, 1) = -(ks + kt) / mu;
-      f(3, 2) = c / mu;
-      f(3, 3) = -(c + ct) / mu;
-      f(3, 4) = kt / mu;
-      f(3, 5) = ct / mu;
+      const detail::SquareMatrix<6> f = detail::QuarterCarRoadSystem(p, c);
       const detail::SquareMatrix<6> phi = detail::StepMatrix<6>(f, h);
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 6; ++j) b.step[i][j][l] = phi(i, j);

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/error.hpp"
+#include "chassis/core/text.hpp"
 #include "linear_step.hpp"
 
 namespace chassis::ride::detail {
@@ -15,7 +17,9 @@ constexpr int kN = 6;
 using Mat = SquareMatrix<kN>;
 using Vec = Eigen::Matrix<double, kN, 1>;
 
-Mat SystemMatrix(const QuarterCarParameters& p, double c) {
+}  // namespace
+
+Mat QuarterCarRoadSystem(const QuarterCarParameters& p, double c) {
   const double ms = p.sprung_mass, mu = p.unsprung_mass, ks = p.spring_stiffness, kt = p.tyre_stiffness,
                ct = p.tyre_damping;
   Mat f = Mat::Zero();
@@ -37,7 +41,19 @@ Mat SystemMatrix(const QuarterCarParameters& p, double c) {
   return f;
 }
 
-}  // namespace
+RunLength CheckRunLength(const RoadProfile& road, const SimulationOptions& o) {
+  const double end = road.start + ProfileLength(road);
+  if (!(o.start_distance >= road.start && o.start_distance < end))
+    throw InputError("start distance " + text::FormatNumber(o.start_distance) + " m is outside the road [" +
+                     text::FormatNumber(road.start) + ", " + text::FormatNumber(end) + ") m");
+  if (!(o.duration >= 0.0) || !std::isfinite(o.duration))
+    throw InputError("duration " + text::FormatNumber(o.duration) + " s must be >= 0 (0: to the end of the road)");
+  const double duration = o.duration > 0.0 ? o.duration : (end - o.start_distance) / o.speed;
+  if (!(duration > o.settle_time))
+    throw InputError("the run of " + text::FormatNumber(duration) + " s is not longer than the settling time of " +
+                     text::FormatNumber(o.settle_time) + " s; use a longer road or a shorter settling time");
+  return {duration, static_cast<std::size_t>(std::floor(duration * o.output_rate + 1e-9)) + 1};
+}
 
 double LinearDamping(const QuarterCarParameters& p, const SimulationOptions& o) {
   if (o.control) return -1.0;
@@ -79,7 +95,7 @@ struct ExactQuarterCarStep::Matrices {
 
 ExactQuarterCarStep::ExactQuarterCarStep(const QuarterCarParameters& p, double c, double h)
     : m_(std::make_unique<Matrices>()) {
-  m_->f = SystemMatrix(p, c);
+  m_->f = QuarterCarRoadSystem(p, c);
   m_->c = c;
   m_->ct = p.tyre_damping;
   m_->kt = p.tyre_stiffness;

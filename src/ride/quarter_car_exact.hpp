@@ -3,11 +3,26 @@
 // which SimulateQuarterCar takes whenever the model is linear over the step (quarter_car_exact.cpp).
 
 #include <array>
+#include <cstddef>
 #include <memory>
 
 #include "chassis/ride/quarter_car_simulation.hpp"
+#include "linear_step.hpp"
 
 namespace chassis::ride::detail {
+
+/// The system matrix F of the quarter car with damping c (N s/m) and the road as two more states, y' = F y with
+/// y = [z_s, z_u, z_s', z_u', z_r, z_r'] and z_r' constant within a step (quarter_car.hpp's equations of motion).
+SquareMatrix<6> QuarterCarRoadSystem(const QuarterCarParameters& p, double c);
+
+/// The run a simulation's options ask for on `road`: its duration in s (o.duration, or to the end of the road when
+/// 0) and its number of output samples at o.output_rate. Throws InputError when the start distance is off the road,
+/// the duration is negative or not finite, or the run is not longer than the settling time.
+struct RunLength {
+  double duration = 0.0;
+  std::size_t samples = 0;
+};
+RunLength CheckRunLength(const RoadProfile& road, const SimulationOptions& o);
 
 /// The damping rate C_s in N s/m when the options leave the model linear (a damper of one rate both ways, no travel
 /// stops, no semi-active control; the tyre may still lift off), else a negative number.

@@ -195,18 +195,8 @@ void SimulateQuarterCar(const QuarterCarParameters& p, const RoadProfile& road, 
                        text::FormatNumber(c.max_damping) + ") <= 1e6 N s/m");
   }
   CheckStops(o.stops);
-  const double end = road.start + ProfileLength(road);
-  if (!(o.start_distance >= road.start && o.start_distance < end))
-    throw InputError("start distance " + text::FormatNumber(o.start_distance) + " m is outside the road [" +
-                     text::FormatNumber(road.start) + ", " + text::FormatNumber(end) + ") m");
-  if (!(o.duration >= 0.0) || !std::isfinite(o.duration))
-    throw InputError("duration " + text::FormatNumber(o.duration) + " s must be >= 0 (0: to the end of the road)");
-  const double duration = o.duration > 0.0 ? o.duration : (end - o.start_distance) / o.speed;
-  if (!(duration > o.settle_time))
-    throw InputError("the run of " + text::FormatNumber(duration) + " s is not longer than the settling time of " +
-                     text::FormatNumber(o.settle_time) + " s; use a longer road or a shorter settling time");
+  const auto [duration, samples] = detail::CheckRunLength(road, o);
   const double sample_dt = 1.0 / o.output_rate;
-  const auto samples = static_cast<std::size_t>(std::floor(duration * o.output_rate + 1e-9)) + 1;
   if (static_cast<double>(samples) * o.substeps > 2e8)
     throw InputError("the run needs more than 2e8 integration steps: lower the output rate or shorten the run");
 
