@@ -116,6 +116,37 @@ constexpr std::array kUnits = {
     UnitEntry{"cc", Dimension::kVolume, 1e-6, false},
     UnitEntry{"N s^2/m^2", Dimension::kQuadraticDrag, 1.0, true},
     UnitEntry{"kg/m", Dimension::kQuadraticDrag, 1.0, true},
+    UnitEntry{"mm^3", Dimension::kVolume, 1e-9, true},
+    UnitEntry{"rad/m", Dimension::kAnglePerLength, 1.0, true},
+    UnitEntry{"deg/m", Dimension::kAnglePerLength, kDeg, true},
+    UnitEntry{"deg/mm", Dimension::kAnglePerLength, kDeg * 1e3, true},
+    UnitEntry{"rad s^2/m", Dimension::kAnglePerAcceleration, 1.0, true},
+    UnitEntry{"deg/g", Dimension::kAnglePerAcceleration, kDeg / kStandardGravity, true},
+    UnitEntry{"rad/g", Dimension::kAnglePerAcceleration, 1.0 / kStandardGravity, true},
+    UnitEntry{"rad/s^2", Dimension::kAngularAcceleration, 1.0, true},
+    UnitEntry{"deg/s^2", Dimension::kAngularAcceleration, kDeg, true},
+    UnitEntry{"1/s", Dimension::kInverseTime, 1.0, true},
+    UnitEntry{"cycles/m", Dimension::kSpatialFrequency, 1.0, true},
+    UnitEntry{"1/m", Dimension::kSpatialFrequency, 1.0, false},
+    UnitEntry{"m^3", Dimension::kRoadPsd, 1.0, true},
+    UnitEntry{"cm^3", Dimension::kRoadPsd, 1e-6, true},
+    UnitEntry{"m^2/Hz", Dimension::kDisplacementPsd, 1.0, true},
+    UnitEntry{"mm^2/Hz", Dimension::kDisplacementPsd, 1e-6, true},
+    UnitEntry{"m^2/s^4/Hz", Dimension::kAccelerationPsd, 1.0, true},
+    UnitEntry{"m^4", Dimension::kSecondMomentOfArea, 1.0, true},
+    UnitEntry{"cm^4", Dimension::kSecondMomentOfArea, 1e-8, true},
+    UnitEntry{"mm^4", Dimension::kSecondMomentOfArea, 1e-12, true},
+    UnitEntry{"kg/m", Dimension::kLinearDensity, 1.0, true},
+    UnitEntry{"g/m", Dimension::kLinearDensity, 1e-3, true},
+    UnitEntry{"J", Dimension::kEnergy, 1.0, true},
+    UnitEntry{"kJ", Dimension::kEnergy, 1e3, true},
+    UnitEntry{"MJ", Dimension::kEnergy, 1e6, true},
+    UnitEntry{"J/kg", Dimension::kSpecificEnergy, 1.0, true},
+    UnitEntry{"kJ/kg", Dimension::kSpecificEnergy, 1e3, true},
+    UnitEntry{"W/m^2", Dimension::kIntensity, 1.0, true},
+    UnitEntry{"Pa s/m", Dimension::kAcousticImpedance, 1.0, true},
+    UnitEntry{"rayl", Dimension::kAcousticImpedance, 1.0, false},
+    UnitEntry{"N m s/rad", Dimension::kAngularDamping, 1.0, true},
 };
 
 // Canonical spelling of a unit: trimmed, '*', '.' and the middle dot between factors become one space, runs of
@@ -190,6 +221,21 @@ std::string_view DimensionName(Dimension d) {
     case Dimension::kVoltage: return "voltage";
     case Dimension::kVolume: return "volume";
     case Dimension::kQuadraticDrag: return "quadratic drag coefficient";
+    case Dimension::kAnglePerLength: return "angle per length";
+    case Dimension::kAnglePerAcceleration: return "angle per acceleration";
+    case Dimension::kAngularAcceleration: return "angular acceleration";
+    case Dimension::kInverseTime: return "rate per second";
+    case Dimension::kSpatialFrequency: return "spatial frequency";
+    case Dimension::kRoadPsd: return "road displacement spectral density";
+    case Dimension::kDisplacementPsd: return "displacement spectral density";
+    case Dimension::kAccelerationPsd: return "acceleration spectral density";
+    case Dimension::kSecondMomentOfArea: return "second moment of area";
+    case Dimension::kLinearDensity: return "mass per length";
+    case Dimension::kEnergy: return "energy";
+    case Dimension::kSpecificEnergy: return "specific energy";
+    case Dimension::kIntensity: return "sound intensity";
+    case Dimension::kAcousticImpedance: return "acoustic impedance";
+    case Dimension::kAngularDamping: return "angular damping coefficient";
   }
   return "quantity";
 }

@@ -67,6 +67,28 @@ TEST(Units, ExactConversionFactors) {
   ExpectFactor("0.003 m^3", D::kVolume, 0.003);
   ExpectFactor("12%", D::kDimensionless, 0.12);
   ExpectFactor("0.9", D::kDimensionless, 0.9);
+  // The derived dimensions of the results (exact factors: degrees are pi/180, g is 9.80665 m/s^2 by definition).
+  ExpectFactor("2 deg/mm", D::kAnglePerLength, 2.0 * kPi / 180.0 * 1e3);
+  ExpectFactor("3.5 deg/g", D::kAnglePerAcceleration, 3.5 * kPi / 180.0 / kStandardGravity);
+  ExpectFactor("1e6 mm^4", D::kSecondMomentOfArea, 1e-6);
+  ExpectFactor("12 cm^4", D::kSecondMomentOfArea, 12e-8);
+  ExpectFactor("5 mm^3", D::kVolume, 5e-9);
+  ExpectFactor("3 kJ", D::kEnergy, 3000.0);
+  ExpectFactor("25 kJ/kg", D::kSpecificEnergy, 25000.0);
+  ExpectFactor("413 rayl", D::kAcousticImpedance, 413.0);
+  ExpectFactor("2e-6 m^3", D::kRoadPsd, 2e-6);
+  ExpectFactor("0.1 cycles/m", D::kSpatialFrequency, 0.1);
+  ExpectFactor("0.5 1/s", D::kInverseTime, 0.5);
+  ExpectFactor("7.8 kg/m", D::kLinearDensity, 7.8);
+}
+
+TEST(Units, DerivedUnitsGiveTheKeySuffixesOfTheJsonContract) {
+  // A display unit names the JSON key's suffix (report model): these are the suffixes earlier releases wrote.
+  EXPECT_EQ(KeySuffix("deg/mm"), "deg_per_mm");
+  EXPECT_EQ(KeySuffix("m^3"), "m3");
+  EXPECT_EQ(KeySuffix("cycles/m"), "cycles_per_m");
+  EXPECT_EQ(KeySuffix("m^2/Hz"), "m2_per_Hz");
+  EXPECT_EQ(KeySuffix("mm^4"), "mm4");
 }
 
 TEST(Units, SpellingsOfCompoundUnitsAgree) {

@@ -34,6 +34,21 @@ enum class Dimension {
   kVoltage,           ///< V (electric supply voltage, e.g. of an EPAS motor)
   kVolume,            ///< m^3 (gas volume of an air spring: l, cm^3)
   kQuadraticDrag,     ///< N s^2/m^2 = kg/m (the v^2 coefficient of a road-load law)
+  kAnglePerLength,    ///< rad/m (camber gain, bump steer: deg/mm)
+  kAnglePerAcceleration,  ///< rad s^2/m (roll gradient, understeer gradient: deg/g)
+  kAngularAcceleration,   ///< rad/s^2
+  kInverseTime,       ///< 1/s (a rate or gain per second: yaw-rate gain)
+  kSpatialFrequency,  ///< cycles/m (road wavenumber)
+  kRoadPsd,           ///< m^3 = m^2/(cycles/m) (displacement spectral density of a road over wavenumber)
+  kDisplacementPsd,   ///< m^2/Hz
+  kAccelerationPsd,   ///< (m/s^2)^2/Hz
+  kSecondMomentOfArea,    ///< m^4 (second moment of area, torsion constant)
+  kLinearDensity,     ///< kg/m (mass per length of a section)
+  kEnergy,            ///< J
+  kSpecificEnergy,    ///< J/kg (energy absorbed per mass)
+  kIntensity,         ///< W/m^2 (sound intensity)
+  kAcousticImpedance,  ///< Pa s/m = rayl (characteristic impedance rho c)
+  kAngularDamping,    ///< N m s/rad (torsional damping)
 };
 
 /// Name of a dimension for messages, e.g. "mass".
