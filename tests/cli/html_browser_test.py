@@ -34,11 +34,12 @@ PAGES = [
     ("crash-tube", ["crash", "tube", "--width", "60 mm", "--wall", "1.5 mm", "--length", "300 mm"]),
     ("crash-design", ["crash", "design", "--mass", "1000 kg", "--speed", "56 km/h", "--wall", "2 mm"]),
     ("crash-tests", ["crash", "tests"]),
+    ("suspension", ["suspension", "examples/vehicles/hatchback.toml", "--ay", "0.6g"]),
 ]
 
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
-                "crash-pulse", "crash-occupant"}
+                "crash-pulse", "crash-occupant", "suspension"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",

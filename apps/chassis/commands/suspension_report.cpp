@@ -2,345 +2,323 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/text.hpp"
 #include "chassis/suspension/corner_geometry.hpp"
 #include "chassis/suspension/damper.hpp"
 
 namespace chassis::cli::suspension_report {
 namespace {
 
+using D = units::Dimension;
+using report::Array;
+using report::Object;
 using suspension::AxleAnalysis;
 using suspension::CornerGeometry;
 using suspension::HeavePoint;
 
-constexpr double kDeg = 180.0 / kPi;
-constexpr double kMm = 1000.0;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::json Opt(const std::optional<double>& v, double scale = 1.0) {
-  return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
-}
-double Or(const std::optional<double>& v, double scale = 1.0) { return v ? *v * scale : kNaN; }
-
-// The wheel geometry of one position, keys with units.
-nlohmann::json GeometryJson(const CornerGeometry& g) {
-  nlohmann::json j;
-  j["camber_deg"] = g.camber * kDeg;
-  j["toe_deg"] = g.toe * kDeg;
-  j["castor_deg"] = Opt(g.castor, kDeg);
-  j["kpi_deg"] = Opt(g.kingpin_inclination, kDeg);
-  j["scrub_radius_mm"] = Opt(g.kingpin_offset, kMm);
-  j["kingpin_offset_hub_mm"] = Opt(g.kingpin_offset_hub, kMm);
-  j["castor_trail_mm"] = Opt(g.castor_trail, kMm);
-  j["camber_gain_deg_per_m"] = g.camber_gain * kDeg;
-  j["bump_steer_deg_per_m"] = g.bump_steer * kDeg;
-  j["motion_ratio_spring"] = Opt(g.spring_motion_ratio);
-  j["motion_ratio_damper"] = Opt(g.damper_motion_ratio);
-  j["motion_ratio_bar"] = Opt(g.bar_motion_ratio);
-  j["contact_patch_mm"] = {g.contact_patch.x * kMm, g.contact_patch.y * kMm, g.contact_patch.z * kMm};
-  j["wheel_centre_mm"] = {g.wheel_centre.x * kMm, g.wheel_centre.y * kMm, g.wheel_centre.z * kMm};
-  j["instant_centre_front_view_mm"] = g.front_view_ic
-                                          ? nlohmann::json{g.front_view_ic->a * kMm, g.front_view_ic->z * kMm}
-                                          : nlohmann::json(nullptr);
-  j["instant_centre_side_view_mm"] = g.side_view_ic
-                                         ? nlohmann::json{g.side_view_ic->a * kMm, g.side_view_ic->z * kMm}
-                                         : nlohmann::json(nullptr);
-  return j;
+// A point of the linkage's plane views, (a, z) in m, written as a pair in mm, or null at infinity.
+void AddPoint2(Object& o, const std::string& stem, const std::optional<suspension::Point2>& p) {
+  if (p)
+    o.List(stem, {p->a, p->z}, D::kLength, "mm");
+  else
+    o.Null(stem + "_mm");
 }
 
-void AddAxle(Report& rep, const AxleAnalysis& a, const suspension::AxleSuspension& p) {
-  const auto& rates = a.rates;
-  nlohmann::json j;
-  j["type"] = suspension::LinkageTypeName(a.type);
-  j["roll_centre_height_mm"] = rates.roll_centre_height * kMm;
-  j["roll_stiffness_N_m_deg"] = rates.roll_stiffness / kDeg;
-  j["spring_roll_stiffness_N_m_deg"] = rates.spring_roll_stiffness / kDeg;
-  j["bar_roll_stiffness_N_m_deg"] = rates.bar_roll_stiffness / kDeg;
-  j["beam_roll_stiffness_N_m_deg"] = rates.beam_roll_stiffness / kDeg;
-  j["bar_torsional_stiffness_N_m_rad"] = Opt(rates.bar_torsional_stiffness);
-  j["spring_rate_N_mm"] = Opt(rates.spring_rate, 1.0 / kMm);
-  j["motion_ratio_spring"] = Opt(rates.spring_motion_ratio);
-  j["motion_ratio_bar"] = Opt(rates.bar_motion_ratio);
-  j["wheel_rate_N_mm"] = rates.wheel_rate / kMm;
-  j["ride_rate_N_mm"] = Opt(rates.ride_rate, 1.0 / kMm);
-  j["sprung_corner_mass_kg"] = rates.sprung_corner_mass;
-  j["natural_frequency_Hz"] = Opt(rates.natural_frequency);
-  j["unsprung_mass_kg"] = p.unsprung_mass;
-  j["unsprung_cg_height_mm"] = rates.unsprung_cg_height * kMm;
-  j["damper_coefficient_N_s_m"] = Opt(rates.damper_coefficient);
-  j["motion_ratio_damper"] = Opt(rates.damper_motion_ratio);
-  j["damping_ratio"] = Opt(rates.damping_ratio);
-  j["wheel_rate_for_target_N_mm"] = Opt(rates.wheel_rate_for_target, 1.0 / kMm);
-  j["spring_rate_for_target_N_mm"] = Opt(rates.spring_rate_for_target, 1.0 / kMm);
-  if (p.damper) {
-    // The damper's characteristic, force against velocity at the damper (compression positive).
-    Curve dc{a.name + "-damper",
-             "Damper force against velocity (compression +), " + a.name,
-             {"velocity_m_s", "force_N"},
-             {},
-             0,
-             {1},
-             "N"};
-    nlohmann::json jd = nlohmann::json::array();
-    for (int i = -20; i <= 20; ++i) {
-      const double vel = 0.05 * i;
-      const double f = suspension::DamperForce(*p.damper, vel);
-      dc.rows.push_back({vel, f});
-      jd.push_back({{"velocity_m_s", vel}, {"force_N", f}});
-    }
-    j["damper_curve"] = jd;
-    rep.curves.push_back(std::move(dc));
-  }
+// The wheel geometry of one position (book Sects. 3.1-3.3).
+Object& AddGeometry(Object& o, const CornerGeometry& g) {
+  o.Add("camber", g.camber, D::kAngle, "deg", 3)
+      .Add("toe", g.toe, D::kAngle, "deg", 3)
+      .Add("castor", g.castor, D::kAngle, "deg", 3)
+      .Add("kpi", g.kingpin_inclination, D::kAngle, "deg", 3)
+      .Add("scrub_radius", g.kingpin_offset, D::kLength, "mm")
+      .Add("kingpin_offset_hub", g.kingpin_offset_hub, D::kLength, "mm")
+      .Add("castor_trail", g.castor_trail, D::kLength, "mm")
+      .Add("camber_gain", g.camber_gain, D::kAnglePerLength, "deg/m", 3)
+      .Add("bump_steer", g.bump_steer, D::kAnglePerLength, "deg/m", 3)
+      .Add("motion_ratio_spring", g.spring_motion_ratio, D::kDimensionless, "", 3)
+      .Add("motion_ratio_damper", g.damper_motion_ratio, D::kDimensionless, "", 3)
+      .Add("motion_ratio_bar", g.bar_motion_ratio, D::kDimensionless, "", 3)
+      .List("contact_patch", {g.contact_patch.x, g.contact_patch.y, g.contact_patch.z}, D::kLength, "mm")
+      .List("wheel_centre", {g.wheel_centre.x, g.wheel_centre.y, g.wheel_centre.z}, D::kLength, "mm");
+  AddPoint2(o, "instant_centre_front_view", g.front_view_ic);
+  AddPoint2(o, "instant_centre_side_view", g.side_view_ic);
+  return o;
+}
 
-  TextTable t{
-      "Axle: " + a.name + " (" + suspension::LinkageTypeName(a.type) + ")", {"quantity", "value"}, {}};
-  auto row = [&](const std::string& what, double v, const std::string& unit, int digits = 4) {
-    if (std::isfinite(v)) t.rows.push_back({what, Cell(v, digits) + (unit.empty() ? "" : " " + unit)});
+// The rates of one axle (book Sects. 3.5-3.9) and the rows of its "quantity | value" table.
+void AddRates(report::Report& rep, Object& j, const std::string& path, const AxleAnalysis& a,
+              const suspension::AxleSuspension& p) {
+  const auto& r = a.rates;
+  j.Text("type", suspension::LinkageTypeName(a.type))
+      .Add("roll_centre_height", r.roll_centre_height, D::kLength, "mm")
+      .Add("roll_stiffness", r.roll_stiffness, D::kAngularStiffness, "N m/deg")
+      .LegacyKey("roll_stiffness_N_m_deg")
+      .Add("spring_roll_stiffness", r.spring_roll_stiffness, D::kAngularStiffness, "N m/deg")
+      .LegacyKey("spring_roll_stiffness_N_m_deg")
+      .Add("bar_roll_stiffness", r.bar_roll_stiffness, D::kAngularStiffness, "N m/deg")
+      .LegacyKey("bar_roll_stiffness_N_m_deg")
+      .Add("beam_roll_stiffness", r.beam_roll_stiffness, D::kAngularStiffness, "N m/deg")
+      .LegacyKey("beam_roll_stiffness_N_m_deg")
+      .Add("bar_torsional_stiffness", r.bar_torsional_stiffness, D::kAngularStiffness, "N m/rad")
+      .LegacyKey("bar_torsional_stiffness_N_m_rad")
+      .Add("spring_rate", r.spring_rate, D::kStiffness, "N/mm")
+      .LegacyKey("spring_rate_N_mm")
+      .Add("motion_ratio_spring", r.spring_motion_ratio, D::kDimensionless, "")
+      .Add("motion_ratio_bar", r.bar_motion_ratio, D::kDimensionless, "")
+      .Add("wheel_rate", r.wheel_rate, D::kStiffness, "N/mm")
+      .LegacyKey("wheel_rate_N_mm")
+      .Add("ride_rate", r.ride_rate, D::kStiffness, "N/mm")
+      .LegacyKey("ride_rate_N_mm")
+      .Add("sprung_corner_mass", r.sprung_corner_mass, D::kMass, "kg")
+      .Add("natural_frequency", r.natural_frequency, D::kFrequency, "Hz", 3)
+      .Add("unsprung_mass", p.unsprung_mass, D::kMass, "kg")
+      .Add("unsprung_cg_height", r.unsprung_cg_height, D::kLength, "mm")
+      .Add("damper_coefficient", r.damper_coefficient, D::kDamping, "N s/m")
+      .LegacyKey("damper_coefficient_N_s_m")
+      .Add("motion_ratio_damper", r.damper_motion_ratio, D::kDimensionless, "")
+      .Add("damping_ratio", r.damping_ratio, D::kDimensionless, "", 3)
+      .Add("wheel_rate_for_target", r.wheel_rate_for_target, D::kStiffness, "N/mm")
+      .LegacyKey("wheel_rate_for_target_N_mm")
+      .Add("spring_rate_for_target", r.spring_rate_for_target, D::kStiffness, "N/mm")
+      .LegacyKey("spring_rate_for_target_N_mm");
+  report::Table t{"Axle: " + a.name + " (" + suspension::LinkageTypeName(a.type) + ")", "", {}};
+  auto row = [&](const std::string& label, const std::string& field, const std::string& unit = "") {
+    t.entries.push_back({label, {report::Ref(path + "." + field, unit)}, ""});
   };
-  row("roll centre height", rates.roll_centre_height * kMm, "mm");
-  row("spring motion ratio", Or(rates.spring_motion_ratio), "");
-  row("wheel rate", rates.wheel_rate / kMm, "N/mm");
-  row("ride rate", Or(rates.ride_rate, 1.0 / kMm), "N/mm");
-  row("natural frequency", Or(rates.natural_frequency), "Hz", 3);
-  row("damping ratio", Or(rates.damping_ratio), "", 3);
-  row("wheel rate for the target frequency", Or(rates.wheel_rate_for_target, 1.0 / kMm), "N/mm");
-  row("spring rate for the target frequency", Or(rates.spring_rate_for_target, 1.0 / kMm), "N/mm");
-  row("roll stiffness, springs", rates.spring_roll_stiffness / kDeg, "N m/deg");
-  row("roll stiffness, anti-roll bar", rates.bar_roll_stiffness / kDeg, "N m/deg");
-  if (rates.beam_roll_stiffness > 0.0)
-    row("roll stiffness, twist beam", rates.beam_roll_stiffness / kDeg, "N m/deg");
-  row("roll stiffness, total", rates.roll_stiffness / kDeg, "N m/deg");
-
+  row("roll centre height", "roll_centre_height");
+  row("spring motion ratio", "motion_ratio_spring");
+  row("wheel rate", "wheel_rate");
+  row("ride rate", "ride_rate");
+  row("natural frequency", "natural_frequency");
+  row("damping ratio", "damping_ratio");
+  row("wheel rate for the target frequency", "wheel_rate_for_target");
+  row("spring rate for the target frequency", "spring_rate_for_target");
+  row("roll stiffness, springs", "spring_roll_stiffness");
+  row("roll stiffness, anti-roll bar", "bar_roll_stiffness");
+  if (r.beam_roll_stiffness > 0.0) row("roll stiffness, twist beam", "beam_roll_stiffness");
+  row("roll stiffness, total", "roll_stiffness");
   if (a.kinematics) {
-    const auto& k = *a.kinematics;
-    const CornerGeometry& g = k.design;
-    j["design"] = GeometryJson(g);
-    row("camber", g.camber * kDeg, "deg", 3);
-    row("toe (toe-in +)", g.toe * kDeg, "deg", 3);
-    row("castor", Or(g.castor, kDeg), "deg", 3);
-    row("kingpin inclination", Or(g.kingpin_inclination, kDeg), "deg", 3);
-    row("scrub radius (kingpin offset at ground)", Or(g.kingpin_offset, kMm), "mm");
-    row("castor trail", Or(g.castor_trail, kMm), "mm");
-    row("camber gain", g.camber_gain * kDeg / kMm, "deg/mm", 3);
-    row("bump steer", g.bump_steer * kDeg / kMm, "deg/mm", 3);
-
-    nlohmann::json curve = nlohmann::json::array();
-    Curve heave{a.name + "-heave",
-                "Bump (+) and rebound (-) of both wheels: the " + a.name + " left wheel's geometry",
-                {"travel_mm", "camber_deg", "toe_deg", "roll_centre_height_mm", "track_change_mm",
-                 "motion_ratio_spring", "castor_deg", "kpi_deg", "scrub_radius_mm", "castor_trail_mm",
-                 "wheelbase_change_mm", "wheel_rate_N_mm"},
-                {},
-                0,
-                {1, 2},
-                "deg"};
-    for (std::size_t i = 0; i < k.heave.size(); ++i) {
-      const HeavePoint& h = k.heave[i];
-      const double rate = i < a.wheel_rate_curve.size() ? a.wheel_rate_curve[i] / kMm : kNaN;
-      nlohmann::json p = GeometryJson(h.geometry);
-      p["travel_mm"] = h.travel * kMm;
-      p["roll_centre_height_mm"] = h.roll_centre_height * kMm;
-      p["track_change_mm"] = h.track_change * kMm;
-      p["wheelbase_change_mm"] = h.wheelbase_change * kMm;
-      p["wheel_rate_N_mm"] = std::isfinite(rate) ? nlohmann::json(rate) : nlohmann::json(nullptr);
-      curve.push_back(p);
-      const auto& q = h.geometry;
-      heave.rows.push_back({h.travel * kMm, q.camber * kDeg, q.toe * kDeg, h.roll_centre_height * kMm,
-                            h.track_change * kMm, Or(q.spring_motion_ratio), Or(q.castor, kDeg),
-                            Or(q.kingpin_inclination, kDeg), Or(q.kingpin_offset, kMm),
-                            Or(q.castor_trail, kMm), h.wheelbase_change * kMm, rate});
-    }
-    rep.json["curves"][a.name] = curve;
-    rep.curves.push_back(std::move(heave));
-
-    nlohmann::json roll = nlohmann::json::array();
-    Curve rc{a.name + "-roll",
-             "Body roll (left side up +): the " + a.name + " roll centre",
-             {"roll_deg", "roll_centre_height_mm", "roll_centre_lateral_mm", "camber_left_deg",
-              "camber_right_deg"},
-             {},
-             0,
-             {1, 2},
-             "mm"};
-    for (const auto& r : k.roll) {
-      const double h = r.roll_centre ? r.roll_centre->height * kMm : kNaN,
-                   y = r.roll_centre ? r.roll_centre->y * kMm : kNaN;
-      roll.push_back(
-          {{"roll_deg", r.roll_angle * kDeg},
-           {"travel_left_mm", r.travel_left * kMm},
-           {"travel_right_mm", r.travel_right * kMm},
-           {"roll_centre_height_mm", std::isfinite(h) ? nlohmann::json(h) : nlohmann::json(nullptr)},
-           {"roll_centre_lateral_mm", std::isfinite(y) ? nlohmann::json(y) : nlohmann::json(nullptr)},
-           {"camber_left_deg", r.camber_left * kDeg},
-           {"camber_right_deg", r.camber_right * kDeg}});
-      rc.rows.push_back({r.roll_angle * kDeg, h, y, r.camber_left * kDeg, r.camber_right * kDeg});
-    }
-    rep.json["roll_curves"][a.name] = roll;
-    rep.curves.push_back(std::move(rc));
-
-    if (!k.steer.empty()) {
-      nlohmann::json steer = nlohmann::json::array();
-      Curve sc{a.name + "-steer",
-               "Rack travel (to the left +): road-wheel angles and the left "
-               "wheel's steering geometry",
-               {"rack_mm", "steer_left_deg", "steer_right_deg", "camber_left_deg", "castor_deg", "kpi_deg",
-                "scrub_radius_mm", "castor_trail_mm"},
-               {},
-               0,
-               {1, 2},
-               "deg"};
-      for (const auto& s : k.steer) {
-        const auto& q = s.left;
-        nlohmann::json p = GeometryJson(q);
-        p["rack_mm"] = s.rack * kMm;
-        p["steer_left_deg"] = s.steer_left * kDeg;
-        p["steer_right_deg"] = s.steer_right * kDeg;
-        steer.push_back(p);
-        sc.rows.push_back({s.rack * kMm, s.steer_left * kDeg, s.steer_right * kDeg, q.camber * kDeg,
-                           Or(q.castor, kDeg), Or(q.kingpin_inclination, kDeg), Or(q.kingpin_offset, kMm),
-                           Or(q.castor_trail, kMm)});
-      }
-      rep.json["steer_curves"][a.name] = steer;
-      rep.curves.push_back(std::move(sc));
-    }
-
-    // A few rows of the heave curve for people.
-    TextTable c{"Bump and rebound, " + a.name + " (left wheel)",
-                {"travel mm", "camber deg", "toe deg", "roll centre mm", "track change mm", "MR spring"},
-                {}};
-    const std::size_t n = k.heave.size(), step = std::max<std::size_t>(1, (n - 1) / 8);
-    for (std::size_t i = 0; i < n; i += step) {
-      const auto& h = k.heave[i];
-      c.rows.push_back({Cell(h.travel * kMm, 3), Cell(h.geometry.camber * kDeg, 3),
-                        Cell(h.geometry.toe * kDeg, 3), Cell(h.roll_centre_height * kMm, 3),
-                        Cell(h.track_change * kMm, 3),
-                        h.geometry.spring_motion_ratio ? Cell(*h.geometry.spring_motion_ratio, 3) : "-"});
-    }
-    rep.tables.push_back(std::move(t));
-    rep.tables.push_back(std::move(c));
-  } else {
-    rep.tables.push_back(std::move(t));
+    row("camber", "design.camber");
+    row("toe (toe-in +)", "design.toe");
+    row("castor", "design.castor");
+    row("kingpin inclination", "design.kpi");
+    row("scrub radius (kingpin offset at ground)", "design.scrub_radius");
+    row("castor trail", "design.castor_trail");
+    row("camber gain", "design.camber_gain", "deg/mm");
+    row("bump steer", "design.bump_steer", "deg/mm");
   }
-  rep.json["axles"][a.name] = j;
-
-  if (!a.member_forces.empty()) {
-    nlohmann::json cases = nlohmann::json::array();
-    TextTable mf{
-        "Member forces, " + a.name + " (N; links: tension +, springs: compression +)", {"member"}, {}};
-    for (const auto& c : a.member_forces) mf.header.push_back(c.load.name);
-    // Rows by member name: every case lists the same members, the bump-stop case one more.
-    std::vector<std::string> names;
-    for (const auto& c : a.member_forces)
-      for (const auto& m : c.members)
-        if (std::find(names.begin(), names.end(), m.member) == names.end()) names.push_back(m.member);
-    for (const auto& name : names) {
-      std::vector<std::string> cells{name};
-      for (const auto& c : a.member_forces) {
-        std::string cell = "-";
-        for (const auto& m : c.members)
-          if (m.member == name) cell = Cell(m.axial);
-        cells.push_back(cell);
-      }
-      mf.rows.push_back(std::move(cells));
-    }
-    for (const auto& c : a.member_forces) {
-      nlohmann::json members = nlohmann::json::array();
-      for (const auto& m : c.members)
-        members.push_back({{"member", m.member},
-                           {m.moment ? "moment_N_m" : "axial_N", m.axial},
-                           {"force_N", {m.force.x, m.force.y, m.force.z}},
-                           {"point_mm", {m.point.x * kMm, m.point.y * kMm, m.point.z * kMm}}});
-      cases.push_back({{"case", c.load.name},
-                       {"load_N", {c.load.force.x, c.load.force.y, c.load.force.z}},
-                       {"load_at", c.load.at_wheel_centre ? "wheel_centre" : "contact_patch"},
-                       {"bump_stop_N", c.load.bump_stop_force},
-                       {"members", members},
-                       {"force_residual_N", c.force_residual},
-                       {"moment_residual_N_m", c.moment_residual}});
-    }
-    rep.json["member_forces"][a.name] = cases;
-    rep.tables.push_back(std::move(mf));
-  }
+  rep.tables.push_back(std::move(t));
 }
 
-nlohmann::json TransferJson(const suspension::AxleLoadTransfer& t) {
-  return {{"elastic_N", t.elastic},
-          {"geometric_N", t.geometric},
-          {"unsprung_N", t.unsprung},
-          {"total_N", t.total},
-          {"static_wheel_load_N", t.static_wheel_load},
-          {"outer_wheel_load_N", t.outer_wheel_load},
-          {"inner_wheel_load_N", t.inner_wheel_load},
-          {"roll_stiffness_share", t.roll_stiffness_share}};
+// The damper's characteristic, force against velocity at the damper (compression positive).
+void AddDamperCurve(report::Report& rep, Object& j, const std::string& path, const std::string& axle,
+                    const suspension::Damper& d) {
+  auto& rows = j.Rows("damper_curve");
+  for (int i = -20; i <= 20; ++i) {
+    const double velocity = 0.05 * i;
+    rows.Row()
+        .Add("velocity", velocity, D::kSpeed, "m/s")
+        .Add("force", suspension::DamperForce(d, velocity), D::kForce, "N");
+  }
+  rep.curves.push_back({axle + "-damper", "Damper force against velocity (compression +), " + axle,
+                        path + ".damper_curve", "velocity", {"force"}, "force (N)", {}, {}});
+}
+
+// The kinematic sweeps of one axle: heave, roll and (when it steers) rack travel (book Sects. 3.2-3.4).
+void AddSweeps(report::Report& rep, Object& data, const AxleAnalysis& a) {
+  const auto& k = *a.kinematics;
+  auto& curve = data.Child("curves").Rows(a.name);
+  for (std::size_t i = 0; i < k.heave.size(); ++i) {
+    const HeavePoint& h = k.heave[i];
+    auto& p = curve.Row();
+    AddGeometry(p, h.geometry)
+        .Add("travel", h.travel, D::kLength, "mm", 3)
+        .Add("roll_centre_height", h.roll_centre_height, D::kLength, "mm", 3)
+        .Add("track_change", h.track_change, D::kLength, "mm", 3)
+        .Add("wheelbase_change", h.wheelbase_change, D::kLength, "mm", 3)
+        .Add("wheel_rate",
+             i < a.wheel_rate_curve.size() ? std::optional(a.wheel_rate_curve[i]) : std::nullopt, D::kStiffness,
+             "N/mm")
+        .LegacyKey("wheel_rate_N_mm");
+  }
+  rep.curves.push_back({a.name + "-heave",
+                        "Bump (+) and rebound (-) of both wheels: the " + a.name + " left wheel's geometry",
+                        "curves." + a.name, "travel", {"camber", "toe"}, "deg",
+                        {"travel", "camber", "toe", "roll_centre_height", "track_change", "motion_ratio_spring",
+                         "castor", "kpi", "scrub_radius", "castor_trail", "wheelbase_change", "wheel_rate"},
+                        {}});
+  const std::size_t n = k.heave.size();
+  report::Table few{"Bump and rebound, " + a.name + " (left wheel)",
+                    "curves." + a.name,
+                    {{"travel", "travel mm"},
+                     {"camber", "camber deg"},
+                     {"toe", "toe deg"},
+                     {"roll_centre_height", "roll centre mm"},
+                     {"track_change", "track change mm"},
+                     {"motion_ratio_spring", "MR spring"}},
+                    std::max<std::size_t>(1, (n - 1) / 8)};
+  rep.tables.push_back(std::move(few));
+
+  auto& roll = data.Child("roll_curves").Rows(a.name);
+  for (const auto& r : k.roll)
+    roll.Row()
+        .Add("roll", r.roll_angle, D::kAngle, "deg", 3)
+        .Add("travel_left", r.travel_left, D::kLength, "mm")
+        .Add("travel_right", r.travel_right, D::kLength, "mm")
+        .Add("roll_centre_height", r.roll_centre ? std::optional(r.roll_centre->height) : std::nullopt, D::kLength,
+             "mm")
+        .Add("roll_centre_lateral", r.roll_centre ? std::optional(r.roll_centre->y) : std::nullopt, D::kLength,
+             "mm")
+        .Add("camber_left", r.camber_left, D::kAngle, "deg", 3)
+        .Add("camber_right", r.camber_right, D::kAngle, "deg", 3);
+  rep.curves.push_back({a.name + "-roll", "Body roll (left side up +): the " + a.name + " roll centre",
+                        "roll_curves." + a.name, "roll", {"roll_centre_height", "roll_centre_lateral"}, "mm",
+                        {"roll", "roll_centre_height", "roll_centre_lateral", "camber_left", "camber_right"}, {}});
+
+  if (k.steer.empty()) return;
+  auto& steer = data.Child("steer_curves").Rows(a.name);
+  for (const auto& s : k.steer)
+    AddGeometry(steer.Row(), s.left)
+        .Add("rack", s.rack, D::kLength, "mm", 3)
+        .Add("steer_left", s.steer_left, D::kAngle, "deg", 3)
+        .Add("steer_right", s.steer_right, D::kAngle, "deg", 3);
+  rep.curves.push_back({a.name + "-steer",
+                        "Rack travel (to the left +): road-wheel angles and the left wheel's steering geometry",
+                        "steer_curves." + a.name, "rack", {"steer_left", "steer_right"}, "deg",
+                        {"rack", "steer_left", "steer_right", "camber", "castor", "kpi", "scrub_radius",
+                         "castor_trail"},
+                        {"rack_mm", "steer_left_deg", "steer_right_deg", "camber_left_deg", "castor_deg", "kpi_deg",
+                         "scrub_radius_mm", "castor_trail_mm"}});
+}
+
+// Member forces of the book's load cases (Sect. 3.10): a table of members against cases, and each case's data.
+void AddMemberForces(report::Report& rep, Object& data, const AxleAnalysis& a) {
+  auto& cases = data.Child("member_forces").Rows(a.name);
+  for (const auto& c : a.member_forces) {
+    auto& row = cases.Row();
+    row.Text("case", c.load.name)
+        .List("load", {c.load.force.x, c.load.force.y, c.load.force.z}, D::kForce, "N")
+        .Text("load_at", c.load.at_wheel_centre ? "wheel_centre" : "contact_patch")
+        .Add("bump_stop", c.load.bump_stop_force, D::kForce, "N");
+    auto& members = row.Rows("members");
+    for (const auto& m : c.members) {
+      auto& mr = members.Row().Text("member", m.member);
+      if (m.moment)
+        mr.Add("moment", m.axial, D::kTorque, "N m").LegacyKey("moment_N_m");
+      else
+        mr.Add("axial", m.axial, D::kForce, "N");
+      mr.List("force", {m.force.x, m.force.y, m.force.z}, D::kForce, "N")
+          .List("point", {m.point.x, m.point.y, m.point.z}, D::kLength, "mm");
+    }
+    row.Add("force_residual", c.force_residual, D::kForce, "N")
+        .Add("moment_residual", c.moment_residual, D::kTorque, "N m")
+        .LegacyKey("moment_residual_N_m");
+  }
+  // For people: a row per member, a column per case (every case lists the same members, the bump-stop case one
+  // more).
+  report::Table t{"Member forces, " + a.name + " (N; links: tension +, springs: compression +)",
+                  "member_forces." + a.name, {}};
+  t.pivot = report::Pivot{"case", "members", "member", {"axial", "moment"}, "member"};
+  rep.tables.push_back(std::move(t));
+}
+
+// The lateral load transfer of one axle (book Sect. 3.11, Eqs. 3.27-3.33).
+void AddTransfer(Object& o, const suspension::AxleLoadTransfer& t) {
+  o.Add("elastic", t.elastic, D::kForce, "N")
+      .Add("geometric", t.geometric, D::kForce, "N")
+      .Add("unsprung", t.unsprung, D::kForce, "N")
+      .Add("total", t.total, D::kForce, "N")
+      .Add("static_wheel_load", t.static_wheel_load, D::kForce, "N")
+      .Add("outer_wheel_load", t.outer_wheel_load, D::kForce, "N")
+      .Add("inner_wheel_load", t.inner_wheel_load, D::kForce, "N")
+      .Add("roll_stiffness_share", t.roll_stiffness_share, D::kDimensionless, "");
+}
+
+void AddAxle(report::Report& rep, const AxleAnalysis& a, const suspension::AxleSuspension& p) {
+  Object& data = rep.data;
+  const std::string path = "axles." + a.name;
+  Object& j = data.Child("axles").Child(a.name);
+  AddRates(rep, j, path, a, p);
+  if (a.kinematics) AddGeometry(j.Child("design"), a.kinematics->design);
+  if (p.damper) AddDamperCurve(rep, j, path, a.name, *p.damper);
+  if (a.kinematics) AddSweeps(rep, data, a);
+  if (!a.member_forces.empty()) AddMemberForces(rep, data, a);
 }
 
 }  // namespace
 
-Report BuildReport(const mechanics::Vehicle& v, const suspension::SuspensionParameters& p,
-                   const suspension::SuspensionResult& r, const suspension::SuspensionOptions& o) {
-  Report rep;
+report::Report BuildReport(const mechanics::Vehicle& v, const suspension::SuspensionParameters& p,
+                           const suspension::SuspensionResult& r, const suspension::SuspensionOptions& o) {
+  report::Report rep;
   rep.title = "Suspension of " + v.name;
   const auto& lt = r.load_transfer;
-  const double g = kStandardGravity;
-  auto& j = rep.json;
-  j["vehicle"] = v.name;
-  j["lateral_acceleration_g"] = o.lateral_acceleration / g;
-  j["longitudinal_acceleration_g"] = o.longitudinal_acceleration / g;
-  j["roll_gradient_deg_g"] = lt.roll_gradient * g * kDeg;
-  j["roll_angle_deg"] = lt.roll_angle * kDeg;
-  j["sprung_mass_kg"] = lt.sprung.mass;
-  j["sprung_cg_height_mm"] = lt.sprung.cg_height * kMm;
-  j["roll_axis_height_mm"] = lt.roll_axis_height * kMm;
-  j["roll_moment_arm_mm"] = lt.roll_moment_arm * kMm;
-  j["roll_stiffness_front_share"] = lt.front.roll_stiffness_share;
-  j["load_transfer"] = {{"front", TransferJson(lt.front)}, {"rear", TransferJson(lt.rear)}};
   const auto& ap = r.anti_pitch;
-  j["anti_dive_pct"] = ap.anti_dive * 100.0;
-  j["anti_lift_rear_pct"] = ap.anti_lift_rear * 100.0;
-  j["anti_squat_pct"] = ap.anti_squat * 100.0;
-  j["anti_lift_front_pct"] = ap.anti_lift_front * 100.0;
-  j["anti_dive_for_zero_pitch_pct"] = ap.zero_pitch_anti_dive * 100.0;
-  j["brake_front_share"] = r.brake_front_share;
-  j["pitch_gradient_braking_deg_g"] = ap.pitch_per_braking * g * kDeg;
-  j["pitch_gradient_acceleration_deg_g"] = ap.pitch_per_acceleration * g * kDeg;
-  j["pitch_angle_deg"] = r.pitch_angle * kDeg;
-  j["notes"] = r.notes;
+  auto& j = rep.data;
+  j.Text("vehicle", v.name)
+      .Add("lateral_acceleration", o.lateral_acceleration, D::kAcceleration, "g", 3)
+      .Add("longitudinal_acceleration", o.longitudinal_acceleration, D::kAcceleration, "g", 3)
+      .Add("roll_gradient", lt.roll_gradient, D::kAnglePerAcceleration, "deg/g", 3)
+      .LegacyKey("roll_gradient_deg_g")
+      .Add("roll_angle", lt.roll_angle, D::kAngle, "deg", 3)
+      .Add("sprung_mass", lt.sprung.mass, D::kMass, "kg")
+      .Add("sprung_cg_height", lt.sprung.cg_height, D::kLength, "mm")
+      .Add("roll_axis_height", lt.roll_axis_height, D::kLength, "mm")
+      .Add("roll_moment_arm", lt.roll_moment_arm, D::kLength, "mm")
+      .Add("roll_stiffness_front_share", lt.front.roll_stiffness_share, D::kDimensionless, "", 3);
+  AddTransfer(j.Child("load_transfer").Child("front"), lt.front);
+  AddTransfer(j.Child("load_transfer").Child("rear"), lt.rear);
+  j.Add("anti_dive", ap.anti_dive, D::kDimensionless, "%", 3)
+      .Add("anti_lift_rear", ap.anti_lift_rear, D::kDimensionless, "%", 3)
+      .Add("anti_squat", ap.anti_squat, D::kDimensionless, "%", 3)
+      .Add("anti_lift_front", ap.anti_lift_front, D::kDimensionless, "%", 3)
+      .Add("anti_dive_for_zero_pitch", ap.zero_pitch_anti_dive, D::kDimensionless, "%", 3)
+      .Number("brake_front_share", r.brake_front_share)
+      .Add("pitch_gradient_braking", ap.pitch_per_braking, D::kAnglePerAcceleration, "deg/g", 3)
+      .LegacyKey("pitch_gradient_braking_deg_g")
+      .Add("pitch_gradient_acceleration", ap.pitch_per_acceleration, D::kAnglePerAcceleration, "deg/g", 3)
+      .LegacyKey("pitch_gradient_acceleration_deg_g")
+      .Add("pitch_angle", r.pitch_angle, D::kAngle, "deg", 3)
+      .Texts("notes", r.notes);
+  // Static tyre loads (book Sect. 3.1.6): the corner weights at rest, as the mass each wheel carries.
+  j.Child("corner_weights_kg")
+      .Add("front", lt.front.static_wheel_load / kStandardGravity, D::kMass, "kg")
+      .LegacyKey("front")
+      .Add("rear", lt.rear.static_wheel_load / kStandardGravity, D::kMass, "kg")
+      .LegacyKey("rear");
 
-  AddSummary(rep, "Roll gradient", lt.roll_gradient * g * kDeg, "deg/g", 3);
-  AddSummary(rep, "Roll angle at " + Cell(o.lateral_acceleration / g, 3) + " g", lt.roll_angle * kDeg, "deg",
-             3);
-  AddSummary(rep, "Roll stiffness front share", lt.front.roll_stiffness_share * 100.0, "%", 3);
-  // Static tyre loads (book Sect. 3.1.6): the corner weights at rest.
-  rep.summary.emplace_back("Corner weights at rest", Cell(lt.front.static_wheel_load / g) + " kg front, " +
-                                                         Cell(lt.rear.static_wheel_load / g) +
-                                                         " kg rear (each wheel)");
-  j["corner_weights_kg"] = {{"front", lt.front.static_wheel_load / g},
-                            {"rear", lt.rear.static_wheel_load / g}};
-  AddSummary(rep, "Load transfer front", lt.front.total, "N");
-  AddSummary(rep, "Load transfer rear", lt.rear.total, "N");
-  AddSummary(rep, "Anti-dive (front)", ap.anti_dive * 100.0, "%", 3);
-  AddSummary(rep, "Anti-squat (rear)", ap.anti_squat * 100.0, "%", 3);
-  AddSummary(rep,
-             std::string(o.longitudinal_acceleration < 0 ? "Pitch (nose down) at " : "Pitch (nose up) at ") +
-                 Cell(o.longitudinal_acceleration / g, 3) + " g",
-             r.pitch_angle * kDeg, "deg", 3);
+  const std::string ay = text::FormatNumber(o.lateral_acceleration / kStandardGravity, 3);
+  const std::string ax = text::FormatNumber(o.longitudinal_acceleration / kStandardGravity, 3);
+  rep.AddHeadline("Roll gradient", {"roll_gradient"})
+      .AddHeadline("Roll angle at " + ay + " g", {"roll_angle"})
+      .AddHeadline("Roll stiffness front share", {{"roll_stiffness_front_share", "%", 3}})
+      .AddHeadline("Corner weights at rest", {"corner_weights_kg.front", "corner_weights_kg.rear"},
+                   "(front, rear; each wheel)")
+      .AddHeadline("Load transfer front", {"load_transfer.front.total"})
+      .AddHeadline("Load transfer rear", {"load_transfer.rear.total"})
+      .AddHeadline("Anti-dive (front)", {"anti_dive"})
+      .AddHeadline("Anti-squat (rear)", {"anti_squat"})
+      .AddHeadline(std::string(o.longitudinal_acceleration < 0 ? "Pitch (nose down) at " : "Pitch (nose up) at ") +
+                       ax + " g",
+                   {"pitch_angle"});
 
-  TextTable t{
-      "Lateral load transfer at " + Cell(o.lateral_acceleration / g, 3) + " g (onto the outer wheels)",
-      {"axle", "elastic N", "geometric N", "unsprung N", "total N", "inner wheel N", "outer wheel N"},
-      {}};
-  for (const auto& [name, a] : {std::pair{"front", lt.front}, std::pair{"rear", lt.rear}})
-    t.rows.push_back({name, Cell(a.elastic), Cell(a.geometric), Cell(a.unsprung), Cell(a.total),
-                      Cell(a.inner_wheel_load), Cell(a.outer_wheel_load)});
-  rep.tables.push_back(std::move(t));
   for (const auto& [name, a] : {std::pair{"front", lt.front}, std::pair{"rear", lt.rear}})
     if (a.inner_wheel_load < 0.0)
-      rep.warnings.push_back(std::string("the inner ") + name + " wheel lifts at " +
-                             Cell(o.lateral_acceleration / g, 3) +
+      rep.warnings.push_back(std::string("the inner ") + name + " wheel lifts at " + ay +
                              " g: the load transfer exceeds its static load");
+  rep.tables.push_back({"Lateral load transfer at " + ay + " g (onto the outer wheels)",
+                        "load_transfer",
+                        {{"@key", "axle"},
+                         {"elastic", "elastic N"},
+                         {"geometric", "geometric N"},
+                         {"unsprung", "unsprung N"},
+                         {"total", "total N"},
+                         {"inner_wheel_load", "inner wheel N"},
+                         {"outer_wheel_load", "outer wheel N"}}});
   AddAxle(rep, r.front, p.front);
   AddAxle(rep, r.rear, p.rear);
   for (const auto& note : r.notes) rep.warnings.push_back(note);

@@ -3,11 +3,11 @@
 
 #include "chassis/mechanics/vehicle.hpp"
 #include "chassis/suspension/suspension_analysis.hpp"
-#include "report.hpp"
+#include "report/report.hpp"
 
 namespace chassis::cli::suspension_report {
 
-Report BuildReport(const mechanics::Vehicle& v, const suspension::SuspensionParameters& p,
+report::Report BuildReport(const mechanics::Vehicle& v, const suspension::SuspensionParameters& p,
                    const suspension::SuspensionResult& r, const suspension::SuspensionOptions& o);
 
 }  // namespace chassis::cli::suspension_report

@@ -84,6 +84,9 @@ Object& Object::AlsoIn(const std::string& unit) {
 }
 
 Object& Object::Child(const std::string& stem) {
+  for (auto& f : fields_)
+    if (f.stem == stem)
+      if (auto* existing = std::get_if<std::shared_ptr<Object>>(&f.value)) return **existing;
   auto child = std::make_shared<Object>();
   Object& ref = *child;
   Put(stem, std::move(child));

@@ -77,7 +77,7 @@ class Object {
   Object& LegacyKey(const std::string& key);
   /// Writes the last field (a quantity) in one more unit too, under the key of that unit.
   Object& AlsoIn(const std::string& unit);
-  Object& Child(const std::string& stem);  ///< a nested object, added and returned
+  Object& Child(const std::string& stem);  ///< a nested object: the one of this stem, or a new one, returned
   Array& Rows(const std::string& stem);    ///< a nested array of objects, added and returned
 
   const std::vector<Field>& fields() const { return fields_; }

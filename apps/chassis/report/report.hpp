@@ -34,11 +34,25 @@ struct Column {
   std::string heading;
 };
 
-/// A table over an array of rows of the data.
+/// A table turned on its side: a column for each row of the table's array (headed by its `heading` field), a row
+/// for each name found in the rows' inner arrays (`inner`, named by their `name` field), the cells the first of
+/// `values` each inner row has. For a result kept by case (member forces per load case) shown by member.
+struct Pivot {
+  std::string heading;
+  std::string inner;
+  std::string name;
+  std::vector<std::string> values;
+  std::string name_heading;  ///< heading of the first column, e.g. "member"
+};
+
+/// A table over an array of rows of the data, or (with `entries`) a table of named values: "quantity | value".
 struct Table {
   std::string title;
-  std::string rows;  ///< path of the array
+  std::string rows;  ///< path of the array (or of an object whose child objects are the rows: column "@key")
   std::vector<Column> columns;
+  std::size_t stride = 1;           ///< show every stride-th row, and the last (a few rows of a long curve)
+  std::vector<Headline> entries = {};  ///< the rows of a table of named values; one whose value is absent is left out
+  std::optional<Pivot> pivot = std::nullopt;
 };
 
 /// A curve over an array of rows: one x field and the y fields plotted against it. `--csv --curve NAME` writes
