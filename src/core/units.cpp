@@ -147,6 +147,16 @@ constexpr std::array kUnits = {
     UnitEntry{"Pa s/m", Dimension::kAcousticImpedance, 1.0, true},
     UnitEntry{"rayl", Dimension::kAcousticImpedance, 1.0, false},
     UnitEntry{"N m s/rad", Dimension::kAngularDamping, 1.0, true},
+    UnitEntry{"A", Dimension::kCurrent, 1.0, true},
+    UnitEntry{"rad/N", Dimension::kAnglePerForce, 1.0, true},
+    UnitEntry{"deg/kN", Dimension::kAnglePerForce, kDeg * 1e-3, true},
+    UnitEntry{"m/s^2/rad", Dimension::kAccelerationPerAngle, 1.0, true},
+    UnitEntry{"g/deg", Dimension::kAccelerationPerAngle, kStandardGravity / kDeg, true},
+    UnitEntry{"N m s^2/m", Dimension::kTorquePerAcceleration, 1.0, true},
+    UnitEntry{"N m/g", Dimension::kTorquePerAcceleration, 1.0 / kStandardGravity, true},
+    UnitEntry{"1/s^2", Dimension::kAccelerationPerLength, 1.0, true},
+    UnitEntry{"m/s^2/m", Dimension::kAccelerationPerLength, 1.0, false},
+    UnitEntry{"m/s^1.75", Dimension::kVibrationDose, 1.0, true},
 };
 
 // Canonical spelling of a unit: trimmed, '*', '.' and the middle dot between factors become one space, runs of
@@ -236,6 +246,12 @@ std::string_view DimensionName(Dimension d) {
     case Dimension::kIntensity: return "sound intensity";
     case Dimension::kAcousticImpedance: return "acoustic impedance";
     case Dimension::kAngularDamping: return "angular damping coefficient";
+    case Dimension::kCurrent: return "electric current";
+    case Dimension::kAnglePerForce: return "angle per force";
+    case Dimension::kAccelerationPerAngle: return "acceleration per angle";
+    case Dimension::kTorquePerAcceleration: return "torque per acceleration";
+    case Dimension::kAccelerationPerLength: return "acceleration per length";
+    case Dimension::kVibrationDose: return "vibration dose value";
   }
   return "quantity";
 }

@@ -80,6 +80,10 @@ TEST(Units, ExactConversionFactors) {
   ExpectFactor("0.1 cycles/m", D::kSpatialFrequency, 0.1);
   ExpectFactor("0.5 1/s", D::kInverseTime, 0.5);
   ExpectFactor("7.8 kg/m", D::kLinearDensity, 7.8);
+  ExpectFactor("0.25 deg/kN", D::kAnglePerForce, 0.25 * kPi / 180.0 / 1e3);
+  ExpectFactor("0.5 g/deg", D::kAccelerationPerAngle, 0.5 * kStandardGravity / (kPi / 180.0));
+  ExpectFactor("12 N m/g", D::kTorquePerAcceleration, 12.0 / kStandardGravity);
+  ExpectFactor("40 A", D::kCurrent, 40.0);
 }
 
 TEST(Units, DerivedUnitsGiveTheKeySuffixesOfTheJsonContract) {

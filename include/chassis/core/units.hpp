@@ -49,6 +49,12 @@ enum class Dimension {
   kIntensity,         ///< W/m^2 (sound intensity)
   kAcousticImpedance,  ///< Pa s/m = rayl (characteristic impedance rho c)
   kAngularDamping,    ///< N m s/rad (torsional damping)
+  kCurrent,           ///< A (electric current, e.g. of an EPAS motor)
+  kAnglePerForce,     ///< rad/N (compliance steer: deg/kN)
+  kAccelerationPerAngle,   ///< m/s^2/rad (lateral-acceleration gain: g/deg)
+  kTorquePerAcceleration,  ///< N m s^2/m (steering-torque gradient: N m/g)
+  kAccelerationPerLength,  ///< 1/s^2 (acceleration response per metre of road input)
+  kVibrationDose,     ///< m/s^1.75 (vibration dose value, ISO 2631-1)
 };
 
 /// Name of a dimension for messages, e.g. "mass".
