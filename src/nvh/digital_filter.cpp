@@ -37,17 +37,32 @@ std::complex<double> Response(const AnalogueSection& s, double frequency) {
   return (s.n2 * jw * jw + s.n1 * jw + s.n0) / (s.d2 * jw * jw + s.d1 * jw + s.d0);
 }
 
-void FilterInPlace(const std::vector<Biquad>& cascade, std::vector<double>& x) {
-  for (const Biquad& q : cascade) {
-    double s1 = 0.0, s2 = 0.0;
-    for (double& v : x) {
-      const double in = v;
-      const double y = q.b0 * in + s1;
-      s1 = q.b1 * in - q.a1 * y + s2;
-      s2 = q.b2 * in - q.a2 * y;
+namespace {
+
+// Up to `n` sections in one pass over the signal, the coefficients and states in locals (a store to the signal
+// cannot alias them, so they stay in registers).
+template <int n>
+void Pass(const Biquad* q, double* x, std::size_t size) {
+  double b0[n], b1[n], b2[n], a1[n], a2[n], s1[n] = {}, s2[n] = {};
+  for (int k = 0; k < n; ++k) b0[k] = q[k].b0, b1[k] = q[k].b1, b2[k] = q[k].b2, a1[k] = q[k].a1, a2[k] = q[k].a2;
+  for (std::size_t i = 0; i < size; ++i) {
+    double v = x[i];
+    for (int k = 0; k < n; ++k) {
+      const double y = b0[k] * v + s1[k];
+      s1[k] = b1[k] * v - a1[k] * y + s2[k];
+      s2[k] = b2[k] * v - a2[k] * y;
       v = y;
     }
+    x[i] = v;
   }
+}
+
+}  // namespace
+
+void FilterInPlace(const std::vector<Biquad>& cascade, std::vector<double>& x) {
+  std::size_t k = 0;
+  for (; k + 3 <= cascade.size(); k += 3) Pass<3>(cascade.data() + k, x.data(), x.size());
+  for (; k < cascade.size(); ++k) Pass<1>(cascade.data() + k, x.data(), x.size());
 }
 
 }  // namespace chassis::nvh
