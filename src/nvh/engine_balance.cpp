@@ -52,20 +52,22 @@ std::vector<double> FiringAngles(const Engine& e) {
   if (e.firing_order.empty()) throw InputError("firing_order: the engine has none (give e.g. [1, 3, 4, 2])");
   const double cycle = 4.0 * kPi;
   std::vector<double> angles(e.cylinders.size(), 0.0);
-  double previous = -1.0;
+  double first = 0.0, previous = 0.0;
   for (std::size_t j = 0; j < e.firing_order.size(); ++j) {
     const Cylinder& c = e.cylinders[e.firing_order[j] - 1];
     double tdc = std::fmod(c.bank_angle - c.crank_angle, 2.0 * kPi);
     if (tdc < 0.0) tdc += 2.0 * kPi;
-    if (j > 0) {
+    if (j == 0) {
+      first = tdc;
+    } else {
       // The first TDC of this cylinder strictly after the previous firing (a tolerance for rounding of angles).
       while (tdc <= previous + 1e-9) tdc += 2.0 * kPi;
+      if (tdc >= first + cycle - 1e-9)
+        throw InputError("firing_order: cylinder " + std::to_string(e.firing_order[j]) +
+                         " cannot fire within the four-stroke cycle after the cylinders before it; check the order "
+                         "against the crank and bank angles");
     }
-    if (tdc >= cycle - 1e-9)
-      throw InputError("firing_order: cylinder " + std::to_string(e.firing_order[j]) +
-                       " cannot fire within the four-stroke cycle after the cylinders before it; check the order "
-                       "against the crank and bank angles");
-    angles[e.firing_order[j] - 1] = tdc;
+    angles[e.firing_order[j] - 1] = std::fmod(tdc, cycle);
     previous = tdc;
   }
   return angles;

@@ -76,8 +76,9 @@ struct EngineBalance {
 /// @throws chassis::InputError via CheckEngine, or a parameter out of range
 EngineBalance AnalyseBalance(const Engine& e, double crank_speed, int max_order);
 
-/// The crank angles at which the cylinders fire in a four-stroke cycle (0 to 4 pi): the first of the firing order
-/// at its TDC angle (beta - phi) mod 2 pi, each next at the first TDC angle of its own after the previous one's.
+/// The crank angles at which the cylinders fire in a four-stroke cycle, in [0, 4 pi): the first of the firing order
+/// at its TDC angle (beta - phi) mod 2 pi, each next at its own first TDC after the previous firing, all within one
+/// cycle (720 deg) of the first.
 /// @throws chassis::InputError via CheckEngine, or when the engine has no firing order
 std::vector<double> FiringAngles(const Engine& e);
 

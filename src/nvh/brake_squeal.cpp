@@ -1,0 +1,167 @@
+#include "chassis/nvh/brake_squeal.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "chassis/core/constants.hpp"
+#include "chassis/core/error.hpp"
+#include "chassis/core/parameter_check.hpp"
+
+namespace chassis::nvh {
+namespace {
+using units::Dimension;
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+ComplexMode FromRoot(std::complex<double> s) {
+  ComplexMode m;
+  m.frequency = std::abs(s.imag()) / (2.0 * kPi);
+  m.real_part = s.real();
+  const double mag = std::abs(s);
+  m.damping_ratio = mag > 0.0 ? -s.real() / mag : 0.0;
+  m.unstable = s.real() > 1e-9 * mag;
+  return m;
+}
+
+// One root per conjugate pair (the one with w >= 0), sorted by frequency.
+std::vector<ComplexMode> Pairs(const std::vector<std::complex<double>>& roots) {
+  std::vector<ComplexMode> out;
+  for (const auto& s : roots)
+    if (s.imag() >= 0.0) out.push_back(FromRoot(s));
+  std::sort(out.begin(), out.end(), [](const ComplexMode& a, const ComplexMode& b) {
+    return a.frequency != b.frequency ? a.frequency < b.frequency : a.real_part > b.real_part;
+  });
+  return out;
+}
+}  // namespace
+
+void CheckLinearSystem(const LinearSystem& s) {
+  if (s.dof < 1 || s.dof > 2000)
+    throw InputError("dof = " + std::to_string(s.dof) + " is outside the allowed range [1, 2000]");
+  const std::size_t nn = static_cast<std::size_t>(s.dof) * s.dof;
+  if (s.mass.size() != nn || s.stiffness.size() != nn || (!s.damping.empty() && s.damping.size() != nn))
+    throw InputError("the mass, damping and stiffness matrices must each have dof x dof = " + std::to_string(nn) +
+                     " entries");
+  auto finite = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
+  if (!finite(s.mass) || !finite(s.stiffness) || !finite(s.damping))
+    throw InputError("the mass, damping and stiffness matrices must hold finite numbers");
+}
+
+std::vector<ComplexMode> ComplexModes(const LinearSystem& s) {
+  CheckLinearSystem(s);
+  const int n = s.dof;
+  const Eigen::Map<const Matrix> m(s.mass.data(), n, n), k(s.stiffness.data(), n, n);
+  const Eigen::LLT<Matrix> llt(m);
+  if (llt.info() != Eigen::Success) throw InputError("the mass matrix is not symmetric positive definite");
+  const Matrix mk = llt.solve(k);
+  if (s.damping.empty()) {
+    // Undamped: M^-1 K phi = lambda phi, s^2 = -lambda: s = +-i sqrt(lambda), complex for a non-symmetric K.
+    Eigen::EigenSolver<Matrix> es(mk, false);
+    if (es.info() != Eigen::Success) throw InputError("the eigenvalue solver did not converge on this system");
+    // A real lambda > 0 gives one mode on the imaginary axis; a complex pair lambda, conj(lambda) (coalesced modes)
+    // gives the roots +-a, +-conj(a): one growing and one decaying mode of the same frequency.
+    std::vector<std::complex<double>> unique;
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> lambda = es.eigenvalues()[i];
+      if (lambda.imag() < 0.0) continue;  // the conjugate of one already taken
+      std::complex<double> root = std::sqrt(-lambda);
+      if (root.imag() < 0.0) root = -root;
+      unique.push_back(root);
+      if (root.real() != 0.0) unique.push_back(-std::conj(root));
+    }
+    return Pairs(unique);
+  }
+  const Eigen::Map<const Matrix> c(s.damping.data(), n, n);
+  Matrix a = Matrix::Zero(2 * n, 2 * n);
+  a.block(0, n, n, n).setIdentity();
+  a.block(n, 0, n, n) = -mk;
+  a.block(n, n, n, n) = -llt.solve(c);
+  Eigen::EigenSolver<Matrix> es(a, false);
+  if (es.info() != Eigen::Success) throw InputError("the eigenvalue solver did not converge on this system");
+  std::vector<std::complex<double>> roots;
+  for (int i = 0; i < 2 * n; ++i) roots.push_back(es.eigenvalues()[i]);
+  return Pairs(roots);
+}
+
+TwoDofResult AnalyseTwoDofCoupling(const TwoDofCoupling& p, double mu) {
+  ParameterChecker c;
+  c.InRange("mass1", p.mass1, Range::Positive(1e6), Dimension::kMass, "kg");
+  c.InRange("mass2", p.mass2, Range::Positive(1e6), Dimension::kMass, "kg");
+  c.InRange("k11", p.k11, Range::Positive(1e12), Dimension::kStiffness, "N/m");
+  c.InRange("k22", p.k22, Range::Positive(1e12), Dimension::kStiffness, "N/m");
+  c.InRange("k12", p.k12, Range::Closed(-1e12, 1e12), Dimension::kStiffness, "N/m");
+  c.InRange("k21", p.k21, Range::Closed(-1e12, 1e12), Dimension::kStiffness, "N/m");
+  c.InRange("friction_stiffness", p.friction_stiffness, Range::Closed(-1e12, 1e12), Dimension::kStiffness, "N/m");
+  c.InRange("friction", mu, Range::NonNegative(5.0), Dimension::kDimensionless, "");
+  c.Require(p.friction_stiffness != 0.0, "friction_stiffness", "friction_stiffness must not be 0");
+  c.ThrowIfAny();
+  TwoDofResult r;
+  LinearSystem s{2, {p.mass1, 0.0, 0.0, p.mass2}, {}, {p.k11, p.k12 + mu * p.friction_stiffness, p.k21, p.k22}};
+  r.modes = ComplexModes(s);
+  if (p.k21 != 0.0) {
+    const double d = p.k11 / p.mass1 - p.k22 / p.mass2;
+    r.coalescence_mu = -(d * d * p.mass1 * p.mass2 / (4.0 * p.k21) + p.k12) / p.friction_stiffness;
+    r.coalescence_exists = r.coalescence_mu > 0.0;
+  }
+  return r;
+}
+
+LinearSystem BuildPadDiscChain(const PadDiscChain& p) {
+  ParameterChecker c;
+  c.Require(p.nodes >= 2 && p.nodes <= 1000, "nodes",
+            "nodes = " + std::to_string(p.nodes) + " is outside the allowed range [2, 1000]");
+  c.InRange("node_mass", p.node_mass, Range::Positive(100.0), Dimension::kMass, "kg");
+  c.InRange("bending_stiffness", p.bending_stiffness, Range::Positive(1e12), Dimension::kStiffness, "N/m");
+  c.InRange("membrane_stiffness", p.membrane_stiffness, Range::Positive(1e12), Dimension::kStiffness, "N/m");
+  c.InRange("contact_stiffness", p.contact_stiffness, Range::Positive(1e12), Dimension::kStiffness, "N/m");
+  c.InRange("coupling_stiffness", p.coupling_stiffness, Range::Closed(-1e12, 1e12), Dimension::kStiffness, "N/m");
+  c.InRange("friction", p.friction, Range::NonNegative(5.0), Dimension::kDimensionless, "");
+  c.InRange("damping_ratio", p.damping_ratio, Range::NonNegative(1.0), Dimension::kDimensionless, "");
+  c.InRange("reference_frequency", p.reference_frequency, Range::Positive(1e5), Dimension::kFrequency, "Hz");
+  c.ThrowIfAny();
+  const int n = 2 * p.nodes;
+  LinearSystem s;
+  s.dof = n;
+  s.mass.assign(static_cast<std::size_t>(n) * n, 0.0);
+  s.stiffness.assign(s.mass.size(), 0.0);
+  auto at = [n](std::vector<double>& m, int i, int j) -> double& { return m[static_cast<std::size_t>(i) * n + j]; };
+  // DoF 2i: w of node i, 2i + 1: u of node i. Springs to neighbours and to ground at both ends (a clamped strip).
+  for (int i = 0; i < p.nodes; ++i) {
+    at(s.mass, 2 * i, 2 * i) = p.node_mass;
+    at(s.mass, 2 * i + 1, 2 * i + 1) = p.node_mass;
+  }
+  auto spring = [&](int a, int b, double k) {  // b < 0: to ground
+    at(s.stiffness, a, a) += k;
+    if (b >= 0) at(s.stiffness, b, b) += k, at(s.stiffness, a, b) -= k, at(s.stiffness, b, a) -= k;
+  };
+  for (int i = 0; i + 1 < p.nodes; ++i) {
+    spring(2 * i, 2 * i + 2, p.bending_stiffness);
+    spring(2 * i + 1, 2 * i + 3, p.membrane_stiffness);
+  }
+  spring(0, -1, p.bending_stiffness), spring(1, -1, p.membrane_stiffness);
+  spring(n - 2, -1, p.bending_stiffness), spring(n - 1, -1, p.membrane_stiffness);
+  const int first = p.nodes / 3, last = std::max(first + 1, 2 * p.nodes / 3);
+  for (int i = first; i < last; ++i) {
+    spring(2 * i, -1, p.contact_stiffness);
+    // The inclined pad spring couples w and u symmetrically (k_s); the pad's normal force k_c w drags the node
+    // tangentially by mu k_c w: the non-symmetric part, Hoffmann's k12 != k21.
+    at(s.stiffness, 2 * i, 2 * i + 1) += p.coupling_stiffness;
+    at(s.stiffness, 2 * i + 1, 2 * i) += p.coupling_stiffness + p.friction * p.contact_stiffness;
+  }
+  if (p.damping_ratio > 0.0) {
+    const double beta = 2.0 * p.damping_ratio / (2.0 * kPi * p.reference_frequency);
+    s.damping.assign(s.mass.size(), 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double sym = 0.5 * (at(s.stiffness, i, j) + at(s.stiffness, j, i));
+        at(s.damping, i, j) = beta * sym;
+      }
+  }
+  return s;
+}
+
+}  // namespace chassis::nvh
