@@ -8,13 +8,14 @@
 #include <functional>
 #include <limits>
 
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/parameter_check.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/core/units.hpp"
 #include "chassis/mechanics/axle_loads.hpp"
-#include "chassis/mechanics/tractive_effort.hpp"
 #include "chassis/mechanics/traction_limit.hpp"
+#include "chassis/mechanics/tractive_effort.hpp"
 #include "run_phase.hpp"
 #include "straight_line_model.hpp"
 
@@ -173,10 +174,10 @@ AccelerationRunResult SimulateAcceleration(const StraightLineModel& m, const Acc
   };
   std::optional<double> t80, t120;
   const std::array<Target, 6> targets = {
-      Target{1, 50.0 / 3.6, &result.to_50_kmh.time, &result.to_50_kmh.speed},
-      Target{1, 100.0 / 3.6, &result.to_100_kmh.time, &result.to_100_kmh.speed},
-      Target{1, 80.0 / 3.6, &t80, nullptr},
-      Target{1, 120.0 / 3.6, &t120, nullptr},
+      Target{1, 50.0 * kKilometrePerHour, &result.to_50_kmh.time, &result.to_50_kmh.speed},
+      Target{1, 100.0 * kKilometrePerHour, &result.to_100_kmh.time, &result.to_100_kmh.speed},
+      Target{1, 80.0 * kKilometrePerHour, &t80, nullptr},
+      Target{1, 120.0 * kKilometrePerHour, &t120, nullptr},
       Target{0, 400.0, &result.standing_400_m.time, &result.standing_400_m.speed},
       Target{0, 1000.0, &result.standing_1_km.time, &result.standing_1_km.speed}};
 
@@ -355,7 +356,7 @@ AccelerationRunResult SimulateAcceleration(const StraightLineModel& m, const Acc
   if (last_sample < t) sample(t, x);  // the trace ends where the run ends
   result.end_time = t;
   if (t80 && t120) result.from_80_to_120_kmh.time = *t120 - *t80;
-  if (t120) result.from_80_to_120_kmh.speed = 120.0 / 3.6;
+  if (t120) result.from_80_to_120_kmh.speed = 120.0 * kKilometrePerHour;
   result.drive_work = x[2];
   result.resistance_work = x[3];
   return result;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "straight_line_model.hpp"
@@ -28,9 +29,10 @@ CoastDownResult SimulateCoastDown(const StraightLineModel& model, double initial
   if (!(o.final_speed > 0.0) || !std::isfinite(o.final_speed))
     throw InputError("coast-down final speed must be > 0 km/h");
   if (!(initial_speed > o.final_speed) || !std::isfinite(initial_speed) || initial_speed > 200.0)
-    throw InputError("coast-down initial speed " + text::FormatNumber(initial_speed * 3.6) +
-                     " km/h must lie above the final speed of " + text::FormatNumber(o.final_speed * 3.6) +
-                     " km/h and below 720 km/h");
+    throw InputError("coast-down initial speed " +
+                     ShownText(initial_speed, units::Dimension::kSpeed, "km/h") +
+                     " must lie above the final speed of " +
+                     ShownText(o.final_speed, units::Dimension::kSpeed, "km/h") + " and below 720 km/h");
   if (!(o.output_interval > 0.0) || !(o.max_time > 0.0) || !(o.max_time <= 3600.0))
     throw InputError("coast-down output interval and maximum time must be > 0 s, the time at most 3600 s");
   if (o.max_time / o.output_interval > 1e6)
@@ -94,9 +96,14 @@ CoastDownResult SimulateCoastDown(const StraightLineModel& model, double initial
                   v.tyres.rolling_resistance > 0.0
                       ? "a gradient of 1 in " + text::FormatNumber(1.0 / v.tyres.rolling_resistance, 5)
                       : std::string()});
-    explain->Add({"Coast-down in neutral", "book Eq. 1.8 with TE = 0", "m_eff dv/dt = -TR(v)",
-                  {{"m_eff", m_eff, "kg"}, {"v_0", initial_speed * 3.6, "km/h"}, {"v_1", o.final_speed * 3.6, "km/h"}},
-                  {"t", r.duration, "s"}, "integrated numerically (Dormand-Prince 5(4))"});
+    explain->Add({"Coast-down in neutral",
+                  "book Eq. 1.8 with TE = 0",
+                  "m_eff dv/dt = -TR(v)",
+                  {{"m_eff", m_eff, "kg"},
+                   Shown("v_0", initial_speed, units::Dimension::kSpeed, "km/h"),
+                   Shown("v_1", o.final_speed, units::Dimension::kSpeed, "km/h")},
+                  {"t", r.duration, "s"},
+                  "integrated numerically (Dormand-Prince 5(4))"});
   }
   return r;
 }

@@ -3,13 +3,13 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 
 namespace chassis::mechanics {
 namespace {
 
 using units::Dimension;
-constexpr double kDeg = 180.0 / kPi;
 
 void Check(double mu, double bank, std::optional<double> radius, const LateralLoadTransferModel& model) {
   ParameterChecker c;
@@ -94,16 +94,17 @@ CorneringLimits SteadyCorneringLimits(const Vehicle& v, double mu, double bank, 
                   {"a_y/g", mu, ""},
                   ""});
     if (bank != 0.0) {
-      explain->Add({"Rollover threshold on the bank",
-                    "book section 1.6.1, banked road",
-                    "a_y / g = (t/2h + tan(beta)) / (1 - (t/2h) tan(beta))",
-                    {{"t/2h", r.level_rollover_threshold, ""}, {"beta", bank * kDeg, "deg"}},
-                    {"a_y/g", r.rollover_threshold.value_or(0.0), ""},
-                    r.rollover_threshold ? "" : "no finite lateral acceleration tips the car on this bank"});
+      explain->Add(
+          {"Rollover threshold on the bank",
+           "book section 1.6.1, banked road",
+           "a_y / g = (t/2h + tan(beta)) / (1 - (t/2h) tan(beta))",
+           {{"t/2h", r.level_rollover_threshold, ""}, Shown("beta", bank, units::Dimension::kAngle, "deg")},
+           {"a_y/g", r.rollover_threshold.value_or(0.0), ""},
+           r.rollover_threshold ? "" : "no finite lateral acceleration tips the car on this bank"});
       explain->Add({"Sliding limit on the bank",
                     "book section 1.6.1, banked road",
                     "a_y / g = (mu + tan(beta)) / (1 - mu tan(beta))",
-                    {{"mu", mu, ""}, {"beta", bank * kDeg, "deg"}},
+                    {{"mu", mu, ""}, Shown("beta", bank, units::Dimension::kAngle, "deg")},
                     {"a_y/g", r.sliding_limit.value_or(0.0), ""},
                     r.sliding_limit ? "" : "no finite lateral acceleration slides the car on this bank"});
     }
@@ -112,14 +113,14 @@ CorneringLimits SteadyCorneringLimits(const Vehicle& v, double mu, double bank, 
                     "book section 1.6.1",
                     "v = sqrt(R g a_y/g)",
                     {{"R", *radius, "m"}, {"a_y/g", *r.sliding_limit, ""}},
-                    {"v", *r.sliding_speed * 3.6, "km/h"},
+                    Shown("v", *r.sliding_speed, units::Dimension::kSpeed, "km/h"),
                     ""});
     if (radius && r.rollover_speed)
       explain->Add({"Speed at the rollover threshold on the radius",
                     "book section 1.6.1",
                     "v = sqrt(R g a_y/g)",
                     {{"R", *radius, "m"}, {"a_y/g", *r.rollover_threshold, ""}},
-                    {"v", *r.rollover_speed * 3.6, "km/h"},
+                    Shown("v", *r.rollover_speed, units::Dimension::kSpeed, "km/h"),
                     ""});
   }
   return r;

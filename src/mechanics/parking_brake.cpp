@@ -5,13 +5,12 @@
 #include <limits>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 #include "chassis/mechanics/straight_line_loads.hpp"
 
 namespace chassis::mechanics {
 namespace {
-
-constexpr double kDeg = 180.0 / kPi;
 
 void CheckFriction(double mu) {
   ParameterChecker c;
@@ -77,13 +76,16 @@ ParkingBrakeResult ParkingBrakeHold(const Vehicle& v, double grade, double mu,
     explain->Add({"Static axle loads on the slope",
                   "book Eqs. 1.13-1.14 (D = 0, parked)",
                   "N_1 = m g (b cos(theta) - h sin(theta)) / L, N_2 = m g cos(theta) - N_1",
-                  {{"m", v.mass.total, "kg"}, {"theta", grade * kDeg, "deg"}, {"h", h, "m"}, {"L", L, "m"}},
+                  {{"m", v.mass.total, "kg"},
+                   Shown("theta", grade, units::Dimension::kAngle, "deg"),
+                   {"h", h, "m"},
+                   {"L", L, "m"}},
                   {rear ? "N_2" : "N_1", braked, "N"},
                   ""});
     explain->Add({"Force the parking brake holds",
                   "book section 1.5.1",
                   "F_pb = m g sin(theta)",
-                  {{"m", v.mass.total, "kg"}, {"theta", grade * kDeg, "deg"}},
+                  {{"m", v.mass.total, "kg"}, Shown("theta", grade, units::Dimension::kAngle, "deg")},
                   {"F_pb", r.brake_force, "N"},
                   std::string("all of it at the ") + ParkingBrakeAxleName(r.axle) + " axle"});
     explain->Add({"Friction demand at the braked axle",

@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 #include "chassis/mechanics/axle_loads.hpp"
-#include "chassis/mechanics/tractive_effort.hpp"
 #include "chassis/mechanics/traction_limit.hpp"
+#include "chassis/mechanics/tractive_effort.hpp"
 #include "straight_line_model.hpp"
 
 namespace chassis::mechanics {
@@ -120,10 +121,16 @@ PerformanceResult AnalysePerformance(const StraightLineModel& m, const Performan
              {{"T_e", t_peak, "N m"}, {"n_g", v.powertrain.gear_ratios[0], ""}, {"n_d", v.powertrain.final_drive, ""},
               {"eta", v.powertrain.efficiency, ""}, {"r", r, "m"}},
              {"TE", TractiveEffort(t_peak, OverallRatio(v, 0), v.powertrain.efficiency, r), "N"}, ""});
-    ex->Add({"Road speed at the redline in the top gear", "book Eq. 1.2", "v = 2 pi N_e r / (n_g n_d)",
-             {{"N_e", v.powertrain.redline * 60.0 / (2.0 * kPi), "rpm"}, {"r", r, "m"},
-              {"n_g", v.powertrain.gear_ratios.back(), ""}, {"n_d", v.powertrain.final_drive, ""}},
-             {"v", RoadSpeed(v.powertrain.redline, OverallRatio(v, n_gears - 1), r) * 3.6, "km/h"}, ""});
+    ex->Add({"Road speed at the redline in the top gear",
+             "book Eq. 1.2",
+             "v = 2 pi N_e r / (n_g n_d)",
+             {{"N_e", v.powertrain.redline * 60.0 / (2.0 * kPi), "rpm"},
+              {"r", r, "m"},
+              {"n_g", v.powertrain.gear_ratios.back(), ""},
+              {"n_d", v.powertrain.final_drive, ""}},
+             Shown("v", RoadSpeed(v.powertrain.redline, OverallRatio(v, n_gears - 1), r),
+                   units::Dimension::kSpeed, "km/h"),
+             ""});
     ex->Add({"Effective mass in gear 1", "book Eq. 1.8",
              v.mass.rotating_mass_factor ? "m_eff = factor m"
              : v.inertia                 ? "m_eff = m + 4 I_w / r^2 + I_e (n_g n_d)^2 eta / r^2"
@@ -214,14 +221,17 @@ PerformanceResult AnalysePerformance(const StraightLineModel& m, const Performan
     ex->Section("Top speed: TE = TR (book Eq. 1.7, Fig. 1.9)");
     const double vt = result.top_speed.speed;
     TractiveResistance(v, vt, o.road, ex);
-    ex->Add({"Top speed", "book Fig. 1.9", result.top_speed.redline_limited ? "v_max = v(redline), TE > TR there"
-                                                                              : "TE(v_max) = TR(v_max)",
+    ex->Add({"Top speed",
+             "book Fig. 1.9",
+             result.top_speed.redline_limited ? "v_max = v(redline), TE > TR there" : "TE(v_max) = TR(v_max)",
              {{"gear", static_cast<double>(result.top_speed.gear), ""},
-              {"TE", result.top_speed.gear > 0 ? DriveForce(m, static_cast<std::size_t>(result.top_speed.gear - 1),
-                                                            vt, o.traction_limited)
-                                               : 0.0,
+              {"TE",
+               result.top_speed.gear > 0 ? DriveForce(m, static_cast<std::size_t>(result.top_speed.gear - 1),
+                                                      vt, o.traction_limited)
+                                         : 0.0,
                "N"}},
-             {"v_max", vt * 3.6, "km/h"}, ""});
+             Shown("v_max", vt, units::Dimension::kSpeed, "km/h"),
+             ""});
     const GearPerformance& first = result.gears.front();
     ex->Section("Gradeability in gear 1");
     ex->Add({"Steepest steady grade", "book Eq. 1.7 with a = 0",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -54,10 +55,16 @@ ResistanceBreakdown TractiveResistance(const Vehicle& v, double speed, const Roa
     explain->Add({"Gradient resistance", "book Eq. 1.3", "GR = m g sin(theta)",
                   {{"m", m, "kg"}, {"g", kStandardGravity, "m/s^2"}, {"theta", road.grade * deg, "deg"}},
                   {"GR", r.gradient, "N"}, ""});
-    explain->Add({"Aerodynamic drag", "book Eq. 1.4", "D = 1/2 rho C_D A (v + v_w)^2",
-                  {{"rho", a.air_density, "kg/m^3"}, {"C_D", a.drag_coefficient, ""}, {"A", a.frontal_area, "m^2"},
-                   {"v", speed * 3.6, "km/h"}, {"v_w", road.headwind * 3.6, "km/h"}},
-                  {"D", r.aerodynamic, "N"}, ""});
+    explain->Add({"Aerodynamic drag",
+                  "book Eq. 1.4",
+                  "D = 1/2 rho C_D A (v + v_w)^2",
+                  {{"rho", a.air_density, "kg/m^3"},
+                   {"C_D", a.drag_coefficient, ""},
+                   {"A", a.frontal_area, "m^2"},
+                   Shown("v", speed, units::Dimension::kSpeed, "km/h"),
+                   Shown("v_w", road.headwind, units::Dimension::kSpeed, "km/h")},
+                  {"D", r.aerodynamic, "N"},
+                  ""});
     explain->Add({"Normal load with aerodynamic lift", "book Eq. 1.6 note", "N = m g cos(theta) - 1/2 rho (C_Lf + C_Lr) A (v + v_w)^2",
                   {{"m", m, "kg"}, {"theta", road.grade * deg, "deg"},
                    {"C_Lf + C_Lr", a.lift_coefficient_front + a.lift_coefficient_rear, ""}},

@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 
 namespace chassis::mechanics {
 namespace {
-
-constexpr double kDeg = 180.0 / kPi;
 
 void CheckCase(const StraightLineCase& c) {
   ParameterChecker k;
@@ -73,8 +72,8 @@ StraightLineLoads SolveStraightLineLoads(const Vehicle& v, const StraightLineCas
                   "book Eqs. 1.3, 1.4",
                   "GR = m g sin(theta), D = 1/2 rho C_D A (v + v_w)^2, L_f,r = 1/2 rho C_Lf,r A (v + v_w)^2",
                   {{"m", m, "kg"},
-                   {"theta", theta * kDeg, "deg"},
-                   {"v + v_w", air * 3.6, "km/h"},
+                   Shown("theta", theta, units::Dimension::kAngle, "deg"),
+                   Shown("v + v_w", air, units::Dimension::kSpeed, "km/h"),
                    {"D", out.drag, "N"},
                    {"L_f", out.lift_front, "N"},
                    {"L_r", out.lift_rear, "N"}},

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 #include "chassis/core/text.hpp"
 
@@ -11,7 +12,6 @@ namespace chassis::mechanics {
 namespace {
 
 using units::Dimension;
-constexpr double kDeg = 180.0 / kPi;
 
 void CheckCase(const TowingCase& c) {
   ParameterChecker k;
@@ -108,7 +108,7 @@ TowingLoads SolveTowingLoads(const Vehicle& car, const Trailer& t, const TowingC
     explain->Add({"Trailer: hitch load from moments about its axle contact",
                   "book section 1.5.4",
                   "N_h l_t - T h_h = m_t g cos(theta) (l_t - x_g) - m_t (g sin(theta) + a) h_t - D_t c_t",
-                  {{"theta", theta * kDeg, "deg"},
+                  {Shown("theta", theta, units::Dimension::kAngle, "deg"),
                    {"a", c.acceleration, "m/s^2"},
                    {"h_t", t.cg_height, "m"},
                    {"h_h", h_h, "m"},

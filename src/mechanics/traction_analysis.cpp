@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 #include "chassis/mechanics/towing_traction.hpp"
 #include "chassis/mechanics/tractive_effort.hpp"
@@ -12,7 +13,6 @@ namespace chassis::mechanics {
 namespace {
 
 using units::Dimension;
-constexpr double kDeg = 180.0 / kPi;
 
 void CheckOptions(const TractionOptions& o) {
   ParameterChecker c;
@@ -89,8 +89,8 @@ TractionAnalysis AnalyseTraction(const Vehicle& v, const TractionOptions& o) {
              trailer ? "book Eq. 1.18 with the drawbar pull" : "book Eqs. 1.7, 1.18",
              trailer ? "F = m_c a + TR + T" : "F = m_c a + TR",
              {{"a", o.acceleration, "m/s^2"},
-              {"theta", o.road.grade * kDeg, "deg"},
-              {"v", o.speed * 3.6, "km/h"}},
+              Shown("theta", o.road.grade, units::Dimension::kAngle, "deg"),
+              Shown("v", o.speed, units::Dimension::kSpeed, "km/h")},
              {"F", fd.drive_force, "N"},
              ""});
     ex->Add({"Axle loads",

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 #include "chassis/mechanics/drive_traction.hpp"
 #include "chassis/mechanics/resistance.hpp"
@@ -12,7 +13,6 @@ namespace chassis::mechanics {
 namespace {
 
 using units::Dimension;
-constexpr double kDeg = 180.0 / kPi;
 constexpr std::array<const char*, 4> kPositions = {"FL", "FR", "RL", "RR"};
 
 void Check(const CorneringCase& c, const LateralLoadTransferModel& model) {
@@ -154,13 +154,14 @@ CorneringLoads SolveCorneringLoads(const Vehicle& v, const CorneringCase& c,
 
   if (explain) {
     const double m = v.mass.total, L = v.dimensions.wheelbase, h = v.mass.cg_height;
-    explain->Add(
-        {"Road-plane forces in the bend",
-         "book section 1.6.1 (banked road)",
-         "F_y = m (a_y cos(beta) - g sin(beta)), N = m (g cos(beta) + a_y sin(beta))",
-         {{"m", m, "kg"}, {"a_y", std::abs(c.lateral_acceleration), "m/s^2"}, {"beta", c.bank * kDeg, "deg"}},
-         {"F_y", r.lateral_force, "N"},
-         ""});
+    explain->Add({"Road-plane forces in the bend",
+                  "book section 1.6.1 (banked road)",
+                  "F_y = m (a_y cos(beta) - g sin(beta)), N = m (g cos(beta) + a_y sin(beta))",
+                  {{"m", m, "kg"},
+                   {"a_y", std::abs(c.lateral_acceleration), "m/s^2"},
+                   Shown("beta", c.bank, units::Dimension::kAngle, "deg")},
+                  {"F_y", r.lateral_force, "N"},
+                  ""});
     explain->Add({"Front axle load with longitudinal transfer",
                   "book Eq. 1.31 (section 1.6.2)",
                   "N_f = (N b - m a_x h - D h_a) / L - L_f",

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "comfort_stream.hpp"
@@ -175,7 +176,8 @@ void SimulateFullCar(const FullCarParameters& p, const TwoTrackProfile& road, co
       road.left.heights.size() != road.right.heights.size())
     throw InputError("the left and right tracks must have the same start, spacing and length");
   if (!(o.speed > 0.0) || o.speed > 150.0)
-    throw InputError("speed " + text::FormatNumber(o.speed * 3.6) + " km/h is outside (0, 540] km/h");
+    throw InputError("speed " + ShownText(o.speed, units::Dimension::kSpeed, "km/h") +
+                     " is outside (0, 540] km/h");
   if (!(o.output_rate >= 50.0) || o.output_rate > 1e5)
     throw InputError("output rate " + text::FormatNumber(o.output_rate) + " Hz is outside [50, 100000] Hz");
   if (!(o.settle_time >= 0.0) || !std::isfinite(o.settle_time) || !(o.duration >= 0.0))
@@ -340,14 +342,18 @@ void SimulateFullCar(const FullCarParameters& p, const TwoTrackProfile& road, co
   r.comfort = comfort.Result(explain);
   if (explain) {
     explain->Section("Full car (7 degrees of freedom) in the time domain");
-    explain->Add({"Integration over the two tracks",
-                  exact ? "exact discretisation y(t + h) = exp(F h) y(t) (22 states, the road linear within each "
-                          "step), Runge-Kutta while a wheel is off the road"
-                        : "Boost.Odeint runge_kutta4_classic, fixed step",
-                  "M z'' = sum F_i, I_y theta'' = sum x_i F_i, I_x phi'' = sum y_i F_i, m_u z_ui'' = F_ti - F_i",
-                  {{"v", o.speed * 3.6, "km/h"}, {"dt", dt * 1e3, "ms"}, {"L", L, "m"}, {"T", r.duration, "s"}},
-                  {"steps", static_cast<double>(r.steps), ""},
-                  "rear wheels a wheelbase behind the front ones; anti-roll bars (K_bar / t^2)(d_L - d_R)"});
+    explain->Add(
+        {"Integration over the two tracks",
+         exact ? "exact discretisation y(t + h) = exp(F h) y(t) (22 states, the road linear within each "
+                 "step), Runge-Kutta while a wheel is off the road"
+               : "Boost.Odeint runge_kutta4_classic, fixed step",
+         "M z'' = sum F_i, I_y theta'' = sum x_i F_i, I_x phi'' = sum y_i F_i, m_u z_ui'' = F_ti - F_i",
+         {Shown("v", o.speed, units::Dimension::kSpeed, "km/h"),
+          {"dt", dt * 1e3, "ms"},
+          {"L", L, "m"},
+          {"T", r.duration, "s"}},
+         {"steps", static_cast<double>(r.steps), ""},
+         "rear wheels a wheelbase behind the front ones; anti-roll bars (K_bar / t^2)(d_L - d_R)"});
     explain->Add({"Energy balance", "work of the road = change of energy + dissipation",
                   "W = sum integral F_ti z_ri' dt = dE + D + D_tyre",
                   {{"W", r.road_work, "J"}, {"dE", r.energy_change, "J"}, {"D", r.damper_dissipation, "J"}},

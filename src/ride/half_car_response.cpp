@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -29,8 +30,8 @@ Matrices Build(const HalfCarParameters& p) {
 
 void CheckSpeed(double v) {
   if (!(v > 0.0) || v > 150.0)
-    throw InputError("speed " + text::FormatNumber(v * 3.6) +
-                     " km/h: the half car on a road needs a speed in (0, 540] km/h (it sets the wheelbase delay)");
+    throw InputError("speed " + ShownText(v, units::Dimension::kSpeed, "km/h") +
+                     ": the half car on a road needs a speed in (0, 540] km/h (it sets the wheelbase delay)");
 }
 
 }  // namespace
@@ -141,8 +142,11 @@ HalfCarRms HalfCarSpectralRms(const HalfCarParameters& p, const RoadSpectrum& ro
     r.curve.push_back(HalfCarResponse(p, v, f1 * std::pow(f2 / f1, double(i) / (o.curve_points - 1))));
   if (explain) {
     explain->Section("Half car on a road: wheelbase filtering and spectral integration");
-    explain->Add({"Wheelbase delay", "Gillespie ch. 5", "Z_r,rear = Z_r,front e^(-i w L / v), tau = L / v",
-                  {{"L", L, "m"}, {"v", v * 3.6, "km/h"}}, {"tau", L / v, "s"},
+    explain->Add({"Wheelbase delay",
+                  "Gillespie ch. 5",
+                  "Z_r,rear = Z_r,front e^(-i w L / v), tau = L / v",
+                  {{"L", L, "m"}, Shown("v", v, units::Dimension::kSpeed, "km/h")},
+                  {"tau", L / v, "s"},
                   "heave input vanishes at f = v / (2 L) = " + text::FormatNumber(v / (2 * L), 4) + " Hz"});
     explain->Add({"Vertical acceleration at the seats", "spectral integration", "a(x) = -w^2 (Z + x Theta)",
                   {{"x front", o.front_seat, "m"}, {"x rear", o.rear_seat, "m"},

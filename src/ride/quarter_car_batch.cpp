@@ -6,6 +6,7 @@
 #include <string>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "quarter_car_exact.hpp"
@@ -79,7 +80,8 @@ std::vector<QuarterCarBatchResult> SimulateQuarterCarBatch(const std::vector<Qua
     throw InputError("the quarter-car batch runs the linear model: no damper characteristic, travel stops or "
                      "semi-active control (SimulateQuarterCar runs those)");
   if (!(o.speed > 0.0) || o.speed > 150.0)
-    throw InputError("speed " + text::FormatNumber(o.speed * 3.6) + " km/h is outside (0, 540] km/h");
+    throw InputError("speed " + ShownText(o.speed, units::Dimension::kSpeed, "km/h") +
+                     " is outside (0, 540] km/h");
   if (!(o.output_rate >= 50.0) || o.output_rate > 1e5)
     throw InputError("output rate " + text::FormatNumber(o.output_rate) + " Hz is outside [50, 100000] Hz");
   if (o.substeps < 1 || o.substeps > 100)

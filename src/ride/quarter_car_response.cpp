@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -13,8 +14,8 @@ namespace {
 
 void CheckSpeed(double speed) {
   if (!(speed > 0.0) || !std::isfinite(speed) || speed > 150.0)
-    throw InputError("speed " + text::FormatNumber(speed * 3.6) +
-                     " km/h: a spectral analysis of the ride on a road needs a speed in (0, 540] km/h");
+    throw InputError("speed " + ShownText(speed, units::Dimension::kSpeed, "km/h") +
+                     ": a spectral analysis of the ride on a road needs a speed in (0, 540] km/h");
 }
 
 void CheckHooks(const HookDamping& h) {
@@ -136,11 +137,17 @@ QuarterCarRms SpectralRms(const QuarterCarParameters& p, const RoadSpectrum& roa
 
   if (explain) {
     explain->Section("Quarter car on a random road: spectral integration");
-    explain->Add({"Road input spectrum at the vehicle speed", "ISO 8608; f = n v", "G_r(f) = G_d(f / v) / v",
-                  {{"v", v * 3.6, "km/h"}, {"G_d(n0)", road.gd_n0 * 1e6, "1e-6 m^3"}, {"w", road.waviness, ""},
-                   {"f1", f1, "Hz"}, {"f2", f2, "Hz"}},
-                  {"sigma_r", r.road_elevation * 1e3, "mm"}, "band n = " + text::FormatNumber(o.n_min) + " to " +
-                  text::FormatNumber(o.n_max) + " cycles/m"});
+    explain->Add(
+        {"Road input spectrum at the vehicle speed",
+         "ISO 8608; f = n v",
+         "G_r(f) = G_d(f / v) / v",
+         {Shown("v", v, units::Dimension::kSpeed, "km/h"),
+          {"G_d(n0)", road.gd_n0 * 1e6, "1e-6 m^3"},
+          {"w", road.waviness, ""},
+          {"f1", f1, "Hz"},
+          {"f2", f2, "Hz"}},
+         {"sigma_r", r.road_elevation * 1e3, "mm"},
+         "band n = " + text::FormatNumber(o.n_min) + " to " + text::FormatNumber(o.n_max) + " cycles/m"});
     explain->Add({"Body acceleration", "Gillespie ch. 5; Wong ch. 7", "sigma^2 = integral |s^2 Z_s / Z_r|^2 G_r(f) df",
                   {{"grid points", static_cast<double>(n + 1), ""}}, {"sigma_a", r.body_acceleration, "m/s^2"},
                   "Simpson's rule in ln f"});

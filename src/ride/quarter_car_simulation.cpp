@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "comfort_stream.hpp"
@@ -178,7 +179,8 @@ void SimulateQuarterCar(const QuarterCarParameters& p, const RoadProfile& road, 
   CheckQuarterCar(p);
   CheckRoadProfile(road);
   if (!(o.speed > 0.0) || o.speed > 150.0)
-    throw InputError("speed " + text::FormatNumber(o.speed * 3.6) + " km/h is outside (0, 540] km/h");
+    throw InputError("speed " + ShownText(o.speed, units::Dimension::kSpeed, "km/h") +
+                     " is outside (0, 540] km/h");
   if (!(o.output_rate >= 50.0) || o.output_rate > 1e5)
     throw InputError("output rate " + text::FormatNumber(o.output_rate) + " Hz is outside [50, 100000] Hz");
   if (o.substeps < 1 || o.substeps > 100)
@@ -333,13 +335,17 @@ void SimulateQuarterCar(const QuarterCarParameters& p, const RoadProfile& road, 
 
   if (explain) {
     explain->Section("Quarter car in the time domain");
-    explain->Add({"Integration", exact ? "exact discretisation, y(t + h) = exp(F h) y(t) (the road linear within each "
-                                         "step), Runge-Kutta while the wheel is off the road"
-                                       : "Boost.Odeint runge_kutta4, fixed step",
-                  "M_s z_s'' = K_s d + F_d(d') + F_stop(d);  M_u z_u'' = F_t - (M_s + M_u) g - [K_s d + F_d + F_stop]",
-                  {{"v", o.speed * 3.6, "km/h"}, {"dt", sample_dt / o.substeps * 1e3, "ms"}, {"T", r.duration, "s"}},
-                  {"steps", static_cast<double>(r.steps), ""},
-                  o.lift_off ? "tyre lift-off: F_t = max(0, ...)" : "linear tyre (may pull)"});
+    explain->Add(
+        {"Integration",
+         exact ? "exact discretisation, y(t + h) = exp(F h) y(t) (the road linear within each "
+                 "step), Runge-Kutta while the wheel is off the road"
+               : "Boost.Odeint runge_kutta4, fixed step",
+         "M_s z_s'' = K_s d + F_d(d') + F_stop(d);  M_u z_u'' = F_t - (M_s + M_u) g - [K_s d + F_d + F_stop]",
+         {Shown("v", o.speed, units::Dimension::kSpeed, "km/h"),
+          {"dt", sample_dt / o.substeps * 1e3, "ms"},
+          {"T", r.duration, "s"}},
+         {"steps", static_cast<double>(r.steps), ""},
+         o.lift_off ? "tyre lift-off: F_t = max(0, ...)" : "linear tyre (may pull)"});
     explain->Add({"R.m.s. responses after settling", "", "sigma = [1/N sum x_i^2]^1/2",
                   {{"settle", o.settle_time, "s"}, {"sigma_travel", r.suspension_travel_rms * 1e3, "mm"},
                    {"sigma_F", r.dynamic_tyre_load_rms, "N"}},

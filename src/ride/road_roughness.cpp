@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -93,8 +94,8 @@ double SpatialPsd(const RoadSpectrum& s, double n) {
 
 double TemporalPsd(const RoadSpectrum& s, double f, double speed) {
   if (!(speed > 0.0) || !std::isfinite(speed))
-    throw InputError("speed " + text::FormatNumber(speed * 3.6) +
-                     " km/h: a spectral analysis of road excitation needs a speed > 0");
+    throw InputError("speed " + ShownText(speed, units::Dimension::kSpeed, "km/h") +
+                     ": a spectral analysis of road excitation needs a speed > 0");
   if (!(f > 0.0) || !std::isfinite(f)) throw InputError("frequency " + text::FormatNumber(f) + " Hz must be > 0");
   return SpatialPsd(s, f / speed) / speed;
 }
@@ -124,9 +125,12 @@ void ExplainRoadSpectrum(const RoadSpectrum& s, double speed, Explanation& expla
                {{"n1", kIsoBandLow, "cycles/m"}, {"n2", kIsoBandHigh, "cycles/m"}},
                {"sigma_z", std::sqrt(var) * 1e3, "mm"}, ""});
   if (speed > 0.0)
-    explain.Add({"Temporal PSD at the vehicle speed", "f = n v, G_d(f) df = G_d(n) dn", "G_d(f) = G_d(f / v) / v",
-                 {{"v", speed * 3.6, "km/h"}, {"f at n0", s.n0 * speed, "Hz"}},
-                 {"G_d(f at n0)", TemporalPsd(s, s.n0 * speed, speed) * 1e6, "1e-6 m^2/Hz"}, ""});
+    explain.Add({"Temporal PSD at the vehicle speed",
+                 "f = n v, G_d(f) df = G_d(n) dn",
+                 "G_d(f) = G_d(f / v) / v",
+                 {Shown("v", speed, units::Dimension::kSpeed, "km/h"), {"f at n0", s.n0 * speed, "Hz"}},
+                 {"G_d(f at n0)", TemporalPsd(s, s.n0 * speed, speed) * 1e6, "1e-6 m^2/Hz"},
+                 ""});
 }
 
 }  // namespace chassis::ride

@@ -5,13 +5,12 @@
 #include <cstdint>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
 namespace chassis::steering {
 namespace {
-
-constexpr double kDeg = 180.0 / kPi;
 
 // The layout's linkage with another arm angle (the rack offset following the arm when it was not given).
 std::optional<SteeringLinkage> WithArmAngle(const SteeringLayout& l, double beta) {
@@ -50,8 +49,8 @@ std::optional<double> RmsAckermannError(const SteeringLayout& l, double beta, do
 AckermannResult AnalyseAckermann(const SteeringLayout& l, const AckermannOptions& o, Explanation* explain) {
   if (o.points < 2 || o.points > 10000) throw InputError("the Ackermann curve needs 2 to 10000 points");
   if (o.optimise_range && !(*o.optimise_range > 0.0 && *o.optimise_range <= l.lock_inner + 1e-12))
-    throw InputError("the optimisation range must lie in (0, " + text::FormatNumber(l.lock_inner * kDeg) +
-                     "] deg");
+    throw InputError("the optimisation range must lie in (0, " +
+                     ShownText(l.lock_inner, units::Dimension::kAngle, "deg") + "]");
   const double t = l.kingpin_track, L = l.wheelbase;
   AckermannResult r;
   r.lock_inner = l.lock_inner;
@@ -94,14 +93,14 @@ AckermannResult AnalyseAckermann(const SteeringLayout& l, const AckermannOptions
       return RmsAckermannError(l, beta, best.range).value_or(10.0);  // 10 rad: out of reach, never chosen
     };
     // Scan in 1 deg steps for the bracket, then Brent's method within it.
-    double scan_best = -10.0 / kDeg, scan_cost = cost(scan_best);
+    double scan_best = -10.0 * kDegree, scan_cost = cost(scan_best);
     for (int k = -9; k <= 40; ++k) {
-      const double beta = k / kDeg, c = cost(beta);
+      const double beta = k * kDegree, c = cost(beta);
       if (c < scan_cost) scan_best = beta, scan_cost = c;
     }
     std::uintmax_t iterations = 200;
-    const auto [beta, rms] = boost::math::tools::brent_find_minima(cost, scan_best - 1.0 / kDeg,
-                                                                   scan_best + 1.0 / kDeg, 40, iterations);
+    const auto [beta, rms] = boost::math::tools::brent_find_minima(cost, scan_best - 1.0 * kDegree,
+                                                                   scan_best + 1.0 * kDegree, 40, iterations);
     best.arm_angle = rms <= scan_cost ? beta : scan_best;
     best.rms_error = std::fmin(rms, scan_cost);
     best.current_rms_error = RmsAckermannError(l, p.steering_arm_angle, best.range).value_or(0.0);
@@ -111,45 +110,47 @@ AckermannResult AnalyseAckermann(const SteeringLayout& l, const AckermannOptions
 
   if (explain) {
     explain->Section("Ackermann geometry (book section 2.3)");
-    explain->Add({"Ideal outer angle at lock",
-                  "book section 2.3.2",
-                  "cot(delta_o) - cot(delta_i) = t / L",
-                  {{"delta_i", r.lock_inner * kDeg, "deg"}, {"t", t, "m"}, {"L", L, "m"}},
-                  {"delta_o,ideal", r.lock_outer_ideal * kDeg, "deg"},
-                  ""});
+    explain->Add(
+        {"Ideal outer angle at lock",
+         "book section 2.3.2",
+         "cot(delta_o) - cot(delta_i) = t / L",
+         {Shown("delta_i", r.lock_inner, units::Dimension::kAngle, "deg"), {"t", t, "m"}, {"L", L, "m"}},
+         Shown("delta_o,ideal", r.lock_outer_ideal, units::Dimension::kAngle, "deg"),
+         ""});
     explain->Add(
         {"Actual outer angle at lock",
          l.linkage.kind() == LinkageKind::kFourBar ? "four-bar loop closure" : "six-bar loop closure",
          "|A_R(delta_o) - P| = r (arm end on its circle, rod of fixed length)",
          {{"l", p.steering_arm_length * 1000.0, "mm"},
-          {"beta", p.steering_arm_angle * kDeg, "deg"},
+          Shown("beta", p.steering_arm_angle, units::Dimension::kAngle, "deg"),
           {"r", r.track_rod_length * 1000.0, "mm"}},
-         {"delta_o", r.lock_outer_actual * kDeg, "deg"},
+         Shown("delta_o", r.lock_outer_actual, units::Dimension::kAngle, "deg"),
          ""});
     explain->Add({"Ackermann percentage at lock",
                   "",
                   "100 (delta_i - delta_o) / (delta_i - delta_o,ideal)",
-                  {{"delta_i", r.lock_inner * kDeg, "deg"},
-                   {"delta_o", r.lock_outer_actual * kDeg, "deg"},
-                   {"delta_o,ideal", r.lock_outer_ideal * kDeg, "deg"}},
+                  {Shown("delta_i", r.lock_inner, units::Dimension::kAngle, "deg"),
+                   Shown("delta_o", r.lock_outer_actual, units::Dimension::kAngle, "deg"),
+                   Shown("delta_o,ideal", r.lock_outer_ideal, units::Dimension::kAngle, "deg")},
                   {"Ackermann", r.ackermann_pct, "%"},
                   ""});
-    explain->Add(
-        {"Turning circle, kerb to kerb",
-         "SAE J695",
-         "D = 2 (L / sin(delta_o) + d)",
-         {{"L", L, "m"}, {"delta_o", r.lock_outer_actual * kDeg, "deg"}, {"d", p.kingpin_offset, "m"}},
-         {"D", r.turning_circle.kerb_to_kerb, "m"},
-         ""});
+    explain->Add({"Turning circle, kerb to kerb",
+                  "SAE J695",
+                  "D = 2 (L / sin(delta_o) + d)",
+                  {{"L", L, "m"},
+                   Shown("delta_o", r.lock_outer_actual, units::Dimension::kAngle, "deg"),
+                   {"d", p.kingpin_offset, "m"}},
+                  {"D", r.turning_circle.kerb_to_kerb, "m"},
+                  ""});
     if (r.optimum)
-      explain->Add(
-          {"Steering-arm angle of least RMS error",
-           "Brent's method on the RMS error",
-           "min over beta of sqrt(mean((delta_o - delta_o,ideal)^2))",
-           {{"range", r.optimum->range * kDeg, "deg"},
-            {"RMS now", r.optimum->current_rms_error * kDeg, "deg"}},
-           {"beta_opt", r.optimum->arm_angle * kDeg, "deg"},
-           "RMS error at the optimum " + text::FormatNumber(r.optimum->rms_error * kDeg, 4) + " deg"});
+      explain->Add({"Steering-arm angle of least RMS error",
+                    "Brent's method on the RMS error",
+                    "min over beta of sqrt(mean((delta_o - delta_o,ideal)^2))",
+                    {Shown("range", r.optimum->range, units::Dimension::kAngle, "deg"),
+                     Shown("RMS now", r.optimum->current_rms_error, units::Dimension::kAngle, "deg")},
+                    Shown("beta_opt", r.optimum->arm_angle, units::Dimension::kAngle, "deg"),
+                    "RMS error at the optimum " +
+                        ShownText(r.optimum->rms_error, units::Dimension::kAngle, "deg", 4)});
   }
   return r;
 }

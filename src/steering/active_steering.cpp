@@ -3,13 +3,13 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/steering/aligning_moments.hpp"
 #include "chassis/steering/steering_ratio.hpp"
 
 namespace chassis::steering {
 namespace {
-constexpr double kDeg = 180.0 / kPi;
 constexpr double g = kStandardGravity;
 }  // namespace
 
@@ -18,7 +18,8 @@ ActiveSteeringResult AnalyseActiveSteering(const SteeringLayout& l, const Bicycl
   if (!(o.yaw_rate_feedback >= 0.0 && o.yaw_rate_feedback <= 10.0))
     throw InputError("the yaw-rate feedback gain must lie in [0, 10] s");
   if (o.points < 2 || o.points > 10000) throw InputError("the active-steering curve needs 2 to 10000 points");
-  if (!(o.max_speed > 5.0 / 3.6)) throw InputError("the active-steering speed range must exceed 5 km/h");
+  if (!(o.max_speed > 5.0 * kKilometrePerHour))
+    throw InputError("the active-steering speed range must exceed 5 km/h");
   if (!(o.mu_high > 0.0 && o.mu_high <= 2.0) || !(o.mu_low >= 0.0 && o.mu_low <= o.mu_high))
     throw InputError("split mu needs 0 <= mu_low <= mu_high <= 2 and mu_high > 0");
   ActiveSteeringResult r;
@@ -27,7 +28,7 @@ ActiveSteeringResult AnalyseActiveSteering(const SteeringLayout& l, const Bicycl
   const double v_end = critical ? std::fmin(o.max_speed, 0.95 * *critical) : o.max_speed;
   for (int i = 0; i < o.points; ++i) {
     YawDampingPoint q;
-    q.speed = 5.0 / 3.6 + (v_end - 5.0 / 3.6) * i / (o.points - 1);
+    q.speed = 5.0 * kKilometrePerHour + (v_end - 5.0 * kKilometrePerHour) * i / (o.points - 1);
     const YawPlaneInput passive{q.speed, 0.0, 0.0}, active{q.speed, 0.0, o.yaw_rate_feedback};
     q.yaw_gain_passive = SteadyResponse(p, passive).yaw_rate_gain;
     q.yaw_gain_active = SteadyResponse(p, active).yaw_rate_gain;
@@ -70,13 +71,14 @@ ActiveSteeringResult AnalyseActiveSteering(const SteeringLayout& l, const Bicycl
   if (explain) {
     explain->Section("Active torque dynamics (book section 2.10)");
     const auto& q = r.yaw_damping.back();
-    explain->Add(
-        {"Yaw gain with yaw-rate feedback",
-         "book section 2.10.1",
-         "r/delta = G / (1 + k_r G)",
-         {{"V", q.speed * 3.6, "km/h"}, {"G", q.yaw_gain_passive, "1/s"}, {"k_r", o.yaw_rate_feedback, "s"}},
-         {"r/delta", q.yaw_gain_active, "1/s"},
-         ""});
+    explain->Add({"Yaw gain with yaw-rate feedback",
+                  "book section 2.10.1",
+                  "r/delta = G / (1 + k_r G)",
+                  {Shown("V", q.speed, units::Dimension::kSpeed, "km/h"),
+                   {"G", q.yaw_gain_passive, "1/s"},
+                   {"k_r", o.yaw_rate_feedback, "s"}},
+                  {"r/delta", q.yaw_gain_active, "1/s"},
+                  ""});
     explain->Add({"Split-mu yaw moment",
                   "book section 2.10.2",
                   "M_z = (mu_h - mu_l) (m g / 2) (t / 2)",
@@ -90,7 +92,7 @@ ActiveSteeringResult AnalyseActiveSteering(const SteeringLayout& l, const Bicycl
                    {"L", p.wheelbase, "m"},
                    {"C_f", p.cornering_stiffness_front, "N/rad"},
                    {"C_r", p.cornering_stiffness_rear, "N/rad"}},
-                  {"delta_f", s.counter_steer * kDeg, "deg"},
+                  Shown("delta_f", s.counter_steer, units::Dimension::kAngle, "deg"),
                   ""});
     explain->Add({"Torque to hold the counter-steer",
                   "book sections 2.8.3 and 2.10.2",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/steering/bicycle_model.hpp"
@@ -11,7 +12,6 @@
 namespace chassis::steering {
 namespace {
 
-constexpr double kDeg = 180.0 / kPi;
 constexpr double g = kStandardGravity;
 
 // The brush tyre of a front wheel: stiffness and contact length at the static load, its trail a0/3 equal to
@@ -46,8 +46,8 @@ std::optional<std::pair<double, double>> SlipFor(const tyre::BrushTyre& t, doubl
 double InputForMeanSteer(const SteeringLayout& l, double delta) {
   const LinkageState lock = l.linkage.AtInput(l.lock_input);
   if (delta > 0.5 * (lock.steer_left + lock.steer_right))
-    throw InputError("the turn needs a mean steer angle of " + text::FormatNumber(delta * kDeg, 4) +
-                     " deg, beyond the lock");
+    throw InputError("the turn needs a mean steer angle of " +
+                     ShownText(delta, units::Dimension::kAngle, "deg", 4) + ", beyond the lock");
   double lo = 0.0, hi = l.lock_input;
   for (int i = 0; i < 100; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -148,14 +148,15 @@ MovingResult AnalyseMovingSteering(const SteeringLayout& l, const MovingOptions&
                    {"F_y", q.right.lateral_force, "N"}},
                   {"M_y", q.moments_right.lateral, "N m"},
                   "at " + text::FormatNumber(q.lateral_acceleration / g, 3) + " g, " +
-                      text::FormatNumber(o.speed * 3.6, 4) + " km/h; t_p from the " + r.trail_model});
+                      ShownText(o.speed, units::Dimension::kSpeed, "km/h", 4) + "; t_p from the " +
+                      r.trail_model});
     explain->Add({"Kingpin-inclination lift moment, right wheel",
                   "book sections 2.7.2 and 2.8.1",
                   "M_l = -W d sin(lambda) cos(lambda) sin(delta)",
                   {{"W", q.right.load, "N"},
                    {"d", l.params.kingpin_offset, "m"},
-                   {"lambda", l.params.kingpin_inclination * kDeg, "deg"},
-                   {"delta", q.right.steer * kDeg, "deg"}},
+                   Shown("lambda", l.params.kingpin_inclination, units::Dimension::kAngle, "deg"),
+                   Shown("delta", q.right.steer, units::Dimension::kAngle, "deg")},
                   {"M_l", q.moments_right.kpi_lift, "N m"},
                   ""});
     explain->Add({"Steering-wheel torque",

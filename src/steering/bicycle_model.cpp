@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 
 namespace chassis::steering {
 namespace {
 
-constexpr double kDeg = 180.0 / kPi;
 constexpr double g = kStandardGravity;
 
 void Check(const BicycleParameters& p) {
@@ -94,7 +94,7 @@ BicycleResult AnalyseBicycle(const BicycleParameters& p, const BicycleOptions& o
   r.understeer_gradient = UndersteerGradient(p);
   const double K = r.understeer_gradient;
   // Neutral within 0.01 deg/g: the printed resolution of the gradient.
-  r.character = K > 0.01 / kDeg ? "understeer" : K < -0.01 / kDeg ? "oversteer" : "neutral steer";
+  r.character = K > 0.01 * kDegree ? "understeer" : K < -0.01 * kDegree ? "oversteer" : "neutral steer";
   r.characteristic_speed = CharacteristicSpeed(K, p.wheelbase);
   r.critical_speed = CriticalSpeed(K, p.wheelbase);
   const double v_end = r.critical_speed ? std::fmin(o.max_speed, 0.95 * *r.critical_speed) : o.max_speed;
@@ -117,21 +117,21 @@ BicycleResult AnalyseBicycle(const BicycleParameters& p, const BicycleOptions& o
                    {"C_f", p.cornering_stiffness_front, "N/rad"},
                    {"W_r", AxleLoadRear(p), "N"},
                    {"C_r", p.cornering_stiffness_rear, "N/rad"}},
-                  {"K", K * kDeg, "deg/g"},
+                  Shown("K", K / kStandardGravity, units::Dimension::kAnglePerAcceleration, "deg/g"),
                   r.character});
     if (r.characteristic_speed)
       explain->Add({"Characteristic speed",
                     "Gillespie, Fundamentals of Vehicle Dynamics, ch. 6",
                     "V_ch = sqrt(g L / K)",
                     {{"L", p.wheelbase, "m"}, {"K", K, "rad/g"}},
-                    {"V_ch", *r.characteristic_speed * 3.6, "km/h"},
+                    Shown("V_ch", *r.characteristic_speed, units::Dimension::kSpeed, "km/h"),
                     "the speed at which the yaw-rate gain peaks, and the steer for a turn is twice L / R"});
     if (r.critical_speed)
       explain->Add({"Critical speed",
                     "Gillespie, Fundamentals of Vehicle Dynamics, ch. 6",
                     "V_crit = sqrt(-g L / K)",
                     {{"L", p.wheelbase, "m"}, {"K", K, "rad/g"}},
-                    {"V_crit", *r.critical_speed * 3.6, "km/h"},
+                    Shown("V_crit", *r.critical_speed, units::Dimension::kSpeed, "km/h"),
                     "above it the oversteering vehicle is directionally unstable"});
   }
   return r;

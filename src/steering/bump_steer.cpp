@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
 namespace chassis::steering {
-namespace {
-constexpr double kDeg = 180.0 / kPi;
-}
+namespace {}
 
 double BumpToeIn(const SteeringLayout& l, const BumpSteerGeometry& b, double z) {
   const double lever = l.track_front / 2.0 - b.pivot_y;  // contact centre about the pivot
@@ -60,7 +59,7 @@ std::optional<BumpSteerResult> AnalyseBumpSteer(const SteeringLayout& l, double 
                   "d(toe-in)/dz at z = 0, delta = -Delta_y / (l cos(beta))",
                   {{"track rod", std::hypot(b.outer_y - b.inner_y, b.outer_z - b.inner_z) * 1000.0, "mm"},
                    {"l", l.params.steering_arm_length * 1000.0, "mm"}},
-                  {"d toe/dz", r.bump_steer_gradient * kDeg / 1000.0, "deg/mm"},
+                  Shown("d toe/dz", r.bump_steer_gradient, units::Dimension::kAnglePerLength, "deg/mm"),
                   ""});
     explain->Add({"Roll steer coefficient",
                   "opposite wheel travel z = +/- phi t/2",

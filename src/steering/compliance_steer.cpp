@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 
 namespace chassis::steering {
-namespace {
-constexpr double kDeg = 180.0 / kPi;
-}
+namespace {}
 
 double BushComplianceSteer(const Bush& front, const Bush& rear, double fx, double fy, double cx, double cy) {
   if (!(front.stiffness > 0.0) || !(rear.stiffness > 0.0)) throw InputError("bush stiffnesses must be > 0");
@@ -57,8 +56,8 @@ std::optional<ComplianceSteerResult> AnalyseComplianceSteer(const SteeringLayout
                     "delta / F_y = -(n + t_p) / k_s",
                     {{"n", n * 1000.0, "mm"},
                      {"t_p", tp * 1000.0, "mm"},
-                     {"k_s", *c.kingpin_stiffness / kDeg, "N m/deg"}},
-                    {"delta/F_y", *r.lateral_kingpin * kDeg * 1000.0, "deg/kN"},
+                     Shown("k_s", *c.kingpin_stiffness, units::Dimension::kAngularStiffness, "N m/deg")},
+                    Shown("delta/F_y", *r.lateral_kingpin, units::Dimension::kAnglePerForce, "deg/kN"),
                     ""});
     if (r.lateral_bushes)
       explain->Add({"Lateral-force steer from the bushes",
@@ -66,20 +65,21 @@ std::optional<ComplianceSteerResult> AnalyseComplianceSteer(const SteeringLayout
                     "K q = f, psi = q_3",
                     {{"k_front", c.bush_front->stiffness / 1000.0, "N/mm"},
                      {"k_rear", c.bush_rear->stiffness / 1000.0, "N/mm"}},
-                    {"psi/F_y", *r.lateral_bushes * kDeg * 1000.0, "deg/kN"},
+                    Shown("psi/F_y", *r.lateral_bushes, units::Dimension::kAnglePerForce, "deg/kN"),
                     ""});
-    explain->Add(
-        {"Understeer from compliance",
-         "",
-         "Delta K = -(delta / F_y) W_f / 2",
-         {{"delta/F_y", r.lateral_total * kDeg * 1000.0, "deg/kN"}, {"W_f/2", FrontWheelLoad(l), "N"}},
-         {"Delta K", r.understeer_contribution * kDeg, "deg/g"},
-         ""});
+    explain->Add({"Understeer from compliance",
+                  "",
+                  "Delta K = -(delta / F_y) W_f / 2",
+                  {Shown("delta/F_y", r.lateral_total, units::Dimension::kAnglePerForce, "deg/kN"),
+                   {"W_f/2", FrontWheelLoad(l), "N"}},
+                  Shown("Delta K", r.understeer_contribution / kStandardGravity,
+                        units::Dimension::kAnglePerAcceleration, "deg/g"),
+                  ""});
     explain->Add({"Toe change under braking",
                   "ideal braking distribution",
                   "delta = (delta / F_b) F_b",
                   {{"a_x", decel / kStandardGravity, "g"}, {"F_b", r.braking_force_per_wheel, "N"}},
-                  {"toe-out", r.braking_toe_out * kDeg, "deg"},
+                  Shown("toe-out", r.braking_toe_out, units::Dimension::kAngle, "deg"),
                   ""});
   }
   return r;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 
 namespace chassis::steering {
@@ -33,11 +34,11 @@ double RearRatioPhaseChangeSpeed(const BicycleParameters& p) {
 FourWheelSteerResult AnalyseFourWheelSteer(const BicycleParameters& p, const FourWheelSteerOptions& o,
                                            Explanation* explain) {
   if (o.points < 2 || o.points > 10000) throw InputError("the 4WS curve needs 2 to 10000 points");
-  if (!(o.max_speed > 5.0 / 3.6) || !(o.step_speed > 0.0))
+  if (!(o.max_speed > 5.0 * kKilometrePerHour) || !(o.step_speed > 0.0))
     throw InputError("the 4WS speeds must be > 5 km/h");
   FourWheelSteerResult r;
   r.phase_change_speed = RearRatioPhaseChangeSpeed(p);
-  const double v0 = 5.0 / 3.6;
+  const double v0 = 5.0 * kKilometrePerHour;
   const double K = UndersteerGradient(p);
   const auto critical = CriticalSpeed(K, p.wheelbase);
   const double v_end = critical ? std::fmin(o.max_speed, 0.95 * *critical) : o.max_speed;
@@ -65,7 +66,7 @@ FourWheelSteerResult AnalyseFourWheelSteer(const BicycleParameters& p, const Fou
     explain->Add({"Rear/front ratio for zero sideslip",
                   "steady 2-DOF model with beta = 0",
                   "k = (a m V^2 / (C_r L) - b) / (b m V^2 / (C_f L) + a)",
-                  {{"V", r.step_speed * 3.6, "km/h"},
+                  {Shown("V", r.step_speed, units::Dimension::kSpeed, "km/h"),
                    {"m", p.mass, "kg"},
                    {"a", p.cg_to_front_axle, "m"},
                    {"b", p.cg_to_rear_axle(), "m"},
@@ -81,7 +82,7 @@ FourWheelSteerResult AnalyseFourWheelSteer(const BicycleParameters& p, const Fou
                    {"C_r", p.cornering_stiffness_rear, "N/rad"},
                    {"a", p.cg_to_front_axle, "m"},
                    {"m", p.mass, "kg"}},
-                  {"V_0", r.phase_change_speed * 3.6, "km/h"},
+                  Shown("V_0", r.phase_change_speed, units::Dimension::kSpeed, "km/h"),
                   ""});
   }
   return r;

@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/steering/aligning_moments.hpp"
 
 namespace chassis::steering {
-namespace {
-constexpr double kDeg = 180.0 / kPi;
-}
+namespace {}
 
 GeometryResult AnalyseGeometry(const SteeringLayout& l, const GeometryOptions& o, Explanation* explain) {
   if (!(o.return_speed > 0.0)) throw InputError("the returnability speed must be > 0");
@@ -68,19 +67,20 @@ GeometryResult AnalyseGeometry(const SteeringLayout& l, const GeometryOptions& o
                   "d_h = d + r tan(lambda)",
                   {{"d", p.kingpin_offset * 1000.0, "mm"},
                    {"r", r * 1000.0, "mm"},
-                   {"lambda", p.kingpin_inclination * kDeg, "deg"}},
+                   Shown("lambda", p.kingpin_inclination, units::Dimension::kAngle, "deg")},
                   {"d_h", g.hub_offset * 1000.0, "mm"},
                   ""});
     explain->Add({"Disturbing-force lever arm",
                   "book section 2.6.2",
                   "r_a = d_h cos(lambda)",
-                  {{"d_h", g.hub_offset * 1000.0, "mm"}, {"lambda", p.kingpin_inclination * kDeg, "deg"}},
+                  {{"d_h", g.hub_offset * 1000.0, "mm"},
+                   Shown("lambda", p.kingpin_inclination, units::Dimension::kAngle, "deg")},
                   {"r_a", g.hub_lever * 1000.0, "mm"},
                   ""});
     explain->Add({"Castor trail",
                   "book section 2.6.3",
                   p.castor_trail ? "n (given)" : "n = r tan(nu)",
-                  {{"r", r * 1000.0, "mm"}, {"nu", p.castor * kDeg, "deg"}},
+                  {{"r", r * 1000.0, "mm"}, Shown("nu", p.castor, units::Dimension::kAngle, "deg")},
                   {"n", l.castor_trail * 1000.0, "mm"},
                   ""});
     if (g.torque_steer)
@@ -88,8 +88,8 @@ GeometryResult AnalyseGeometry(const SteeringLayout& l, const GeometryOptions& o
                     "simple model (see the header)",
                     "M = T (sin(theta_R + lambda) - sin(theta_L + lambda))",
                     {{"T", g.torque_steer->drive_torque_per_wheel, "N m"},
-                     {"theta_L", g.torque_steer->shaft_angle_left * kDeg, "deg"},
-                     {"theta_R", g.torque_steer->shaft_angle_right * kDeg, "deg"}},
+                     Shown("theta_L", g.torque_steer->shaft_angle_left, units::Dimension::kAngle, "deg"),
+                     Shown("theta_R", g.torque_steer->shaft_angle_right, units::Dimension::kAngle, "deg")},
                     {"T_SW", g.torque_steer->steering_wheel_torque, "N m"},
                     "at the steering wheel, reverse efficiency"});
   }

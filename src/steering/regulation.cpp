@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/steering/ackermann.hpp"
@@ -34,7 +35,7 @@ namespace {
 
 // The 10 km/h turn on radius R, or at full lock when R is tighter than the lock allows.
 MovingPoint TestTurn(const SteeringLayout& l, double R, bool* reached) {
-  const double v = 10.0 / 3.6;
+  const double v = 10.0 * kKilometrePerHour;
   const LinkageState lock = l.linkage.AtInput(l.lock_input);
   const double lock_radius = l.wheelbase / std::tan(0.5 * (lock.steer_left + lock.steer_right));
   *reached = R >= lock_radius;
@@ -56,7 +57,7 @@ RegulationCheck CheckSteeringRegulations(const SteeringLayout& l, double parking
   const double k = 1.0 / SteeringWheelRate(l, intact.input) / p.efficiency_forward;
   double intact_torque = std::abs(intact.steering_wheel_torque);
   if (p.assist == AssistType::kEpas && p.epas)
-    intact_torque = SolveEpas(*p.epas, intact_torque, k, 10.0 / 3.6).driver_torque;
+    intact_torque = SolveEpas(*p.epas, intact_torque, k, 10.0 * kKilometrePerHour).driver_torque;
   if (p.assist == AssistType::kHpas && p.hpas)
     intact_torque = SolveHpas(*p.hpas, intact_torque, k).driver_torque;
   c.intact_rim_force = intact_torque / rim;

@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
 namespace chassis::steering {
-namespace {
-constexpr double kDeg = 180.0 / kPi;
-}
+namespace {}
 
 const LinearTable& DefaultScrubFrictionCurve() {
   static const LinearTable curve({0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.75, 1.0},
@@ -35,13 +34,15 @@ StaticSteeringResult AnalyseStaticSteering(const SteeringLayout& l, const Static
     throw InputError("give both static steer angles (left and right) or neither");
   for (const auto& a : {o.steer_left, o.steer_right})
     if (a && !(*a >= 0.0 && *a < kPi / 2.0))
-      throw InputError("a static steer angle of " + text::FormatNumber(*a * kDeg) +
-                       " deg is outside [0, 90) deg");
+      throw InputError("a static steer angle of " + ShownText(*a, units::Dimension::kAngle, "deg") +
+                       " is outside [0, 90) deg");
   if (o.scrub_friction && !(*o.scrub_friction > 0.0 && *o.scrub_friction <= 1.5))
-    throw InputError("--scrub-friction " + text::FormatNumber(*o.scrub_friction) + " is outside (0, 1.5]");
+    throw InputError("the effective scrub friction mu_e = " + text::FormatNumber(*o.scrub_friction) +
+                     " is outside (0, 1.5]");
   if (o.contact_patch_diameter && !(*o.contact_patch_diameter > 0.05 && *o.contact_patch_diameter <= 0.6))
-    throw InputError("--contact-patch-diameter " + text::FormatNumber(*o.contact_patch_diameter * 1000.0) +
-                     " mm is outside (50, 600] mm");
+    throw InputError("the contact patch diameter " +
+                     ShownText(*o.contact_patch_diameter, units::Dimension::kLength, "mm") +
+                     " is outside (50, 600] mm");
   if (!(o.kerb_force >= 0.0 && std::isfinite(o.kerb_force)))
     throw InputError("the kerb force must be >= 0 N");
   if (!(o.lock_to_lock_time > 0.0 && o.lock_to_lock_time <= 30.0))
@@ -50,21 +51,21 @@ StaticSteeringResult AnalyseStaticSteering(const SteeringLayout& l, const Static
   StaticSteeringResult r;
   if (o.contact_patch_diameter) {
     r.contact_patch_diameter = *o.contact_patch_diameter;
-    r.contact_patch_source = "--contact-patch-diameter";
+    r.contact_patch_source = "option";
   } else if (l.contact_patch_diameter) {
     r.contact_patch_diameter = *l.contact_patch_diameter;
     r.contact_patch_source = l.contact_patch_source;
   } else {
     throw InputError(
         "steering.contact_patch_diameter is needed for the scrub moment when the vehicle has no "
-        "tyres.size; give it, e.g. contact_patch_diameter = \"200 mm\", or --contact-patch-diameter");
+        "tyres.size; give it, e.g. contact_patch_diameter = \"200 mm\", or the option of the analysis");
   }
   const double d = p.kingpin_offset, a = r.contact_patch_diameter;
   r.effective_radius = EffectiveScrubRadius(d, a);
   r.d_over_a = std::abs(d) / a;
   if (o.scrub_friction) {
     r.scrub_friction = *o.scrub_friction;
-    r.scrub_friction_source = "--scrub-friction";
+    r.scrub_friction_source = "option";
   } else if (p.scrub_friction) {
     r.scrub_friction = *p.scrub_friction;
     r.scrub_friction_source = "steering.scrub_friction";
@@ -152,8 +153,8 @@ StaticSteeringResult AnalyseStaticSteering(const SteeringLayout& l, const Static
                     "M_J = W d sin(lambda) cos(lambda) sin(delta)",
                     {{"W", W, "N"},
                      {"d", d, "m"},
-                     {"lambda", lambda * kDeg, "deg"},
-                     {"delta", w->steer_angle * kDeg, "deg"}},
+                     Shown("lambda", lambda, units::Dimension::kAngle, "deg"),
+                     Shown("delta", w->steer_angle, units::Dimension::kAngle, "deg")},
                     {"M_J", w->jacking_moment, "N m"},
                     ""});
       explain->Add({"Total moment, " + side + " wheel",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/text.hpp"
 
 namespace chassis::steering {
@@ -24,8 +25,6 @@ std::string AssistTypeName(AssistType t) {
 }
 
 namespace {
-
-constexpr double kDeg = kPi / 180.0;
 
 void Length(ParameterChecker& c, const std::string& key, double v, const Range& r) {
   c.InRange(key, v, r, Dimension::kLength, "mm");
@@ -96,13 +95,13 @@ std::vector<ParameterIssue> CheckSteering(const SteeringParameters& s) {
   Number(c, "steering.efficiency_forward", s.efficiency_forward, Range::Positive(1.0));
   Number(c, "steering.efficiency_reverse", s.efficiency_reverse, Range::Positive(1.0));
   Length(c, "steering.steering_arm_length", s.steering_arm_length, Range::Positive(0.5));
-  Angle(c, "steering.steering_arm_angle", s.steering_arm_angle, Range::Open(-45.0 * kDeg, 45.0 * kDeg));
+  Angle(c, "steering.steering_arm_angle", s.steering_arm_angle, Range::Open(-45.0 * kDegree, 45.0 * kDegree));
   if (s.kingpin_track) Length(c, "steering.kingpin_track", *s.kingpin_track, Range{0.3, 3.5, false, true});
-  Angle(c, "steering.kingpin_inclination", s.kingpin_inclination, Range::Closed(0.0, 25.0 * kDeg));
-  Angle(c, "steering.castor", s.castor, Range::Closed(-5.0 * kDeg, 15.0 * kDeg));
+  Angle(c, "steering.kingpin_inclination", s.kingpin_inclination, Range::Closed(0.0, 25.0 * kDegree));
+  Angle(c, "steering.castor", s.castor, Range::Closed(-5.0 * kDegree, 15.0 * kDegree));
   Length(c, "steering.kingpin_offset", s.kingpin_offset, Range::Closed(-0.1, 0.15));
   if (s.castor_trail) Length(c, "steering.castor_trail", *s.castor_trail, Range::Closed(-0.05, 0.15));
-  Angle(c, "steering.max_steer_inner", s.max_steer_inner, Range{5.0 * kDeg, 65.0 * kDeg, false, true});
+  Angle(c, "steering.max_steer_inner", s.max_steer_inner, Range{5.0 * kDegree, 65.0 * kDegree, false, true});
   if (s.contact_patch_diameter)
     Length(c, "steering.contact_patch_diameter", *s.contact_patch_diameter, Range{0.05, 0.6, false, true});
   if (s.scrub_friction) Number(c, "steering.scrub_friction", *s.scrub_friction, Range::Positive(1.5));
@@ -120,10 +119,10 @@ std::vector<ParameterIssue> CheckSteering(const SteeringParameters& s) {
               "kg m^2");
   if (s.driveshaft_angle_left)
     Angle(c, "steering.driveshaft_angle_left", *s.driveshaft_angle_left,
-          Range::Closed(-20 * kDeg, 20 * kDeg));
+          Range::Closed(-20 * kDegree, 20 * kDegree));
   if (s.driveshaft_angle_right)
     Angle(c, "steering.driveshaft_angle_right", *s.driveshaft_angle_right,
-          Range::Closed(-20 * kDeg, 20 * kDeg));
+          Range::Closed(-20 * kDegree, 20 * kDegree));
 
   if (s.assist == AssistType::kHpas) {
     c.Require(s.hpas.has_value(), "steering.assist",

@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/steering/rack_and_pinion.hpp"
 
 namespace chassis::steering {
-namespace {
-constexpr double kDeg = 180.0 / kPi;
-}
+namespace {}
 
 double RimForce(double torque, double wheel_diameter) {
   if (!(wheel_diameter > 0.0)) throw InputError("the steering wheel diameter must be > 0");
@@ -92,13 +91,13 @@ RatioResult AnalyseRatios(const SteeringLayout& l, int points, Explanation* expl
              {{"z", static_cast<double>(*p.pinion_teeth), ""}, {"m", *p.pinion_module * 1000.0, "mm"}},
              {"c", r.rack_gain * 1000.0, "mm/rev"},
              ""});
-      explain->Add(
-          {"Overall ratio on centre",
-           "book section 2.2.2",
-           "i = (d theta / dx) / (d delta_mean / dx) = (2 pi / c) / (d delta_mean / dx)",
-           {{"c", r.rack_gain * 1000.0, "mm/rev"}, {"d delta_mean/dx", mean_rate0 * kDeg / 1000.0, "deg/mm"}},
-           {"i", r.overall_ratio, ""},
-           ""});
+      explain->Add({"Overall ratio on centre",
+                    "book section 2.2.2",
+                    "i = (d theta / dx) / (d delta_mean / dx) = (2 pi / c) / (d delta_mean / dx)",
+                    {{"c", r.rack_gain * 1000.0, "mm/rev"},
+                     Shown("d delta_mean/dx", mean_rate0, units::Dimension::kAnglePerLength, "deg/mm")},
+                    {"i", r.overall_ratio, ""},
+                    ""});
       explain->Add(
           {"Turns lock to lock",
            "book section 2.4.2",
@@ -112,19 +111,19 @@ RatioResult AnalyseRatios(const SteeringLayout& l, int points, Explanation* expl
                     "i = n / (r_p d delta_mean / dx)",
                     {{"n", p.box_ratio, ""},
                      {"r_p", p.pitman_arm_length * 1000.0, "mm"},
-                     {"d delta_mean/dx", mean_rate0 * kDeg / 1000.0, "deg/mm"}},
+                     Shown("d delta_mean/dx", mean_rate0, units::Dimension::kAnglePerLength, "deg/mm")},
                     {"i", r.overall_ratio, ""},
                     ""});
       explain->Add({"Pitman-arm swing to the lock",
                     "book section 2.7.3 example",
                     "phi = asin(x_lock / r_p)",
                     {{"x_lock", l.lock_input * 1000.0, "mm"}, {"r_p", p.pitman_arm_length * 1000.0, "mm"}},
-                    {"phi", *r.pitman_sweep * kDeg, "deg"},
+                    Shown("phi", *r.pitman_sweep, units::Dimension::kAngle, "deg"),
                     ""});
       explain->Add({"Turns lock to lock",
                     "book section 2.4.3",
                     "N = 2 n phi / 360",
-                    {{"n", p.box_ratio, ""}, {"phi", *r.pitman_sweep * kDeg, "deg"}},
+                    {{"n", p.box_ratio, ""}, Shown("phi", *r.pitman_sweep, units::Dimension::kAngle, "deg")},
                     {"N", r.turns_lock_to_lock, "rev"},
                     ""});
     }

@@ -176,9 +176,9 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
                                    const SuspensionOptions& o) {
   ValidateSuspension(v, s);
   ParameterChecker c;
-  c.InRange("--ay lateral acceleration", o.lateral_acceleration, Range::Closed(0.0, 30.0),
+  c.InRange("lateral acceleration A_y", o.lateral_acceleration, Range::Closed(0.0, 30.0),
             Dimension::kAcceleration, "m/s^2");
-  c.InRange("--ax longitudinal acceleration", o.longitudinal_acceleration, Range::Closed(-30.0, 30.0),
+  c.InRange("longitudinal acceleration A_x", o.longitudinal_acceleration, Range::Closed(-30.0, 30.0),
             Dimension::kAcceleration, "m/s^2");
   c.ThrowIfAny();
   SuspensionResult out;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -13,8 +14,6 @@ namespace chassis::suspension {
 using units::Dimension;
 
 namespace {
-
-constexpr double kDeg = kPi / 180.0;
 
 struct TypeEntry {
   LinkageType type;
@@ -189,9 +188,10 @@ void CheckAxle(ParameterChecker& c, const std::string& axle, const AxleSuspensio
   if (s.unsprung_cg_height) Length(c, p + "unsprung_cg_height", *s.unsprung_cg_height, Range::Positive(1.5));
   if (s.tyre_rate)
     c.InRange(p + "tyre_rate", *s.tyre_rate, Range::Positive(1e7), Dimension::kStiffness, "N/mm");
-  c.InRange(p + "static_camber", s.static_camber, Range::Closed(-10 * kDeg, 10 * kDeg), Dimension::kAngle,
+  c.InRange(p + "static_camber", s.static_camber, Range::Closed(-10 * kDegree, 10 * kDegree),
+            Dimension::kAngle, "deg");
+  c.InRange(p + "static_toe", s.static_toe, Range::Closed(-5 * kDegree, 5 * kDegree), Dimension::kAngle,
             "deg");
-  c.InRange(p + "static_toe", s.static_toe, Range::Closed(-5 * kDeg, 5 * kDeg), Dimension::kAngle, "deg");
   if (s.spring_rate)
     c.InRange(p + "spring_rate", *s.spring_rate, Range::Positive(1e7), Dimension::kStiffness, "N/mm");
   if (s.spring_free_length) Length(c, p + "spring_free_length", *s.spring_free_length, Range::Positive(2.0));

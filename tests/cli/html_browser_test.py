@@ -35,11 +35,13 @@ PAGES = [
     ("crash-design", ["crash", "design", "--mass", "1000 kg", "--speed", "56 km/h", "--wall", "2 mm"]),
     ("crash-tests", ["crash", "tests"]),
     ("suspension", ["suspension", "examples/vehicles/hatchback.toml", "--ay", "0.6g"]),
+    ("steering", ["steering", "tests/cli/data/steering_hatchback.toml"]),
+    ("steering-box", ["steering", "mechanism", "tests/cli/data/steering_van.toml"]),
 ]
 
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
-                "crash-pulse", "crash-occupant", "suspension"}
+                "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",

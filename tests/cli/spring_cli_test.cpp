@@ -84,7 +84,7 @@ TEST(SpringCommand, AirSpringBadInputsNameTheOption) {
   ExpectRejected("spring air --volume \"2.5 l\" --pressure \"5 bar\"", {"--effective-area"});  // required
   // A volume without its unit names the units to give.
   ExpectRejected("spring air --effective-area \"150 cm^2\" --volume 2.5 --pressure \"5 bar\"",
-                 {"--volume 2.5", "has no unit", "m^3, l or cm^3"});
+                 {"--volume 2.5", "has no unit", "m^3, l, cm^3 or mm^3"});
 }
 
 // --- spring from-wheel-rate

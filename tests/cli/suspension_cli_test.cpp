@@ -155,6 +155,10 @@ TEST(SuspensionCli, BadInputIsExitTwoWithAMessage) {
   const CliRun ay = Chassis("suspension " + kHatch + " --ay \"0.6 m\"");
   EXPECT_EQ(ay.exit_code, 2);
   EXPECT_NE(ay.err.find("--ay"), std::string::npos) << ay.err;
+  // An acceleration no car reaches is refused at the option, named as the user gave it.
+  const CliRun high = Chassis("suspension " + kHatch + " --ay 4g");
+  EXPECT_EQ(high.exit_code, 2);
+  EXPECT_NE(high.err.find("--ay 4g is outside [0, 3.06g]"), std::string::npos) << high.err;
   const CliRun far = Chassis("suspension " + kLiveAxle + " --set suspension.front.bump_travel=\"300 mm\"");
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_NE(far.err.find("front double_wishbone: cannot reach wheel travel +"), std::string::npos) << far.err;

@@ -41,7 +41,7 @@ TEST(StaticSteering, BookExampleThroughTheAnalysis) {
   EXPECT_NEAR(r.left.scrub_moment, 594.0, 0.5);
   EXPECT_NEAR(r.left.total_moment, 622.0, 0.5);
   EXPECT_NEAR(r.right.total_moment, 636.0, 0.5);
-  EXPECT_EQ(r.scrub_friction_source, "--scrub-friction");
+  EXPECT_EQ(r.scrub_friction_source, "option");
   // Steering-wheel torque of the box: T_SW = M_SB / (n eta) (book section 2.7.3), and the rim force.
   EXPECT_NEAR(r.steering_wheel_torque, r.steering_box_moment / (17.0 * 0.8), 1e-9);
   EXPECT_NEAR(r.rim_force, r.steering_wheel_torque / 0.2, 1e-9);
@@ -97,7 +97,7 @@ TEST(StaticSteering, BadOptionsAreErrorsNamingThem) {
     AnalyseStaticSteering(layout, o);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--scrub-friction -0.2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scrub friction mu_e = -0.2 is outside (0, 1.5]"), std::string::npos) << e.what();
   }
   o = {};
   o.contact_patch_diameter = 0.01;

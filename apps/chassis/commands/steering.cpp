@@ -58,9 +58,16 @@ SteeringCliOptions Parse(const Args& a) {
     o.steer_left = std::abs(ParseOption("--steer-angles", parts[0], Dimension::kAngle));
     o.steer_right = std::abs(ParseOption("--steer-angles", parts[1], Dimension::kAngle));
   }
-  if (!a.scrub_friction.empty()) o.scrub_friction = Number("--scrub-friction", a.scrub_friction);
-  if (!a.contact_patch.empty())
+  if (!a.scrub_friction.empty()) {
+    o.scrub_friction = Number("--scrub-friction", a.scrub_friction);
+    if (!(*o.scrub_friction > 0.0 && *o.scrub_friction <= 1.5))
+      throw InputError("--scrub-friction " + a.scrub_friction + " is outside (0, 1.5]");
+  }
+  if (!a.contact_patch.empty()) {
     o.contact_patch_diameter = ParseOption("--contact-patch-diameter", a.contact_patch, Dimension::kLength);
+    if (!(*o.contact_patch_diameter > 0.05 && *o.contact_patch_diameter <= 0.6))
+      throw InputError("--contact-patch-diameter " + a.contact_patch + " is outside (50, 600] mm");
+  }
   if (!a.optimise_range.empty())
     o.optimise_range = ParseOption("--optimise-range", a.optimise_range, Dimension::kAngle);
   o.kerb_force = ParseOption("--kerb-force", a.kerb_force, Dimension::kForce);
@@ -126,10 +133,9 @@ void Run(const Args& a, const std::string& section) {
     throw InputError(file.source + ": has no [steering] section; add one (docs/vehicle-file.md, [steering])");
   const SteeringCliOptions o = Parse(a);
   const steering::SteeringLayout layout = steering::ResolveLayout(file.vehicle, *file.steering);
-  Report rep;
+  report::Report rep;
   rep.title = "Steering of " + file.vehicle.name + (section == "all" ? "" : " (" + section + ")");
-  rep.json["vehicle"] = file.vehicle.name;
-  rep.json["section"] = section;
+  rep.data.Text("vehicle", file.vehicle.name).Text("section", section);
   steering::StaticSteeringOptions so;
   so.steer_left = o.steer_left;
   so.steer_right = o.steer_right;
@@ -152,12 +158,10 @@ void Run(const Args& a, const std::string& section) {
       {"active", steering_report::AddActive}};
   for (const auto& [name, add] : sections)
     if (section == "all" || section == name) add(c);
-  if (!layout.notes.empty()) {
-    TextTable notes{"Assumptions taken for missing keys", {"note"}, {}};
-    for (const auto& note : layout.notes) notes.rows.push_back({note});
-    rep.tables.push_back(std::move(notes));
-  }
-  rep.json["notes"] = layout.notes;
+  // The values taken for keys the file leaves out, for people as assumptions and for scripts as "notes".
+  rep.assumptions = layout.notes;
+  rep.data.Texts("notes", layout.notes);
+  rep.sources.push_back(report::SourceFile("vehicle", a.common.vehicle_path));
   Emit(rep, a.common);
 }
 

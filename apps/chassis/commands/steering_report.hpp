@@ -8,22 +8,22 @@
 #include "chassis/steering/bicycle_model.hpp"
 #include "chassis/steering/static_steering.hpp"
 #include "chassis/steering/steering_layout.hpp"
-#include "report.hpp"
+#include "report/report.hpp"
 
 namespace chassis::cli::steering_report {
 
-/// Options of `chassis steering`, parsed to SI.
+/// Options of `chassis steering`, parsed to SI (the defaults are those of the command's options, in SI).
 struct SteeringCliOptions {
   std::optional<double> steer_left, steer_right;  ///< --steer-angles "28 deg,45 deg"
   std::optional<double> scrub_friction;           ///< --scrub-friction
   std::optional<double> contact_patch_diameter;   ///< --contact-patch-diameter
   std::optional<double> optimise_range;           ///< --optimise-range
   double kerb_force = 5000.0;                     ///< --kerb-force
-  double speed = 80.0 / 3.6;                      ///< --speed
+  double speed = 22.22222222222222;              ///< --speed (80 km/h)
   double radius = 40.0;                           ///< --radius
   double yaw_rate_feedback = 0.05;                ///< --yaw-damping
   double mu_high = 0.9, mu_low = 0.2;             ///< --split-mu
-  double braking = 0.5 * 9.80665;                 ///< --braking
+  double braking = 4.903325;                      ///< --braking (0.5 g)
   double bump_travel = 0.08;                      ///< --bump-travel
   double column_friction = 1.0;                   ///< --column-friction
   int pinion_teeth = 7;                           ///< --pinion-teeth (box-to-rack conversion)
@@ -35,7 +35,7 @@ struct SteeringCliOptions {
 struct Context {
   const steering::SteeringLayout& layout;
   const SteeringCliOptions& options;
-  Report& report;
+  report::Report& report;
   Explanation* explain;  ///< null without --explain
   std::optional<steering::BicycleParameters> bicycle;
   steering::StaticSteeringResult parking;  ///< static steering with the options, without explanation
@@ -53,8 +53,5 @@ void AddStatic(Context& c);          // stationary vehicle (2.7)
 void AddMoving(Context& c);          // moving vehicle (2.8)
 void AddFourWheelSteer(Context& c);  // 4WS (2.9)
 void AddActive(Context& c);          // active yaw damping and torque input (2.10)
-
-/// Degrees from radians, for output.
-inline double Deg(double rad) { return rad * 57.29577951308232; }
 
 }  // namespace chassis::cli::steering_report

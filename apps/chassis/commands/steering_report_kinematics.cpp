@@ -1,8 +1,6 @@
 // chassis steering: ratios and regulations, Ackermann geometry, steering-axis geometry (book
 // sections 2.2, 2.3, 2.6).
 
-#include <nlohmann/json.hpp>
-
 #include "chassis/steering/ackermann_analysis.hpp"
 #include "chassis/steering/kingpin_geometry.hpp"
 #include "chassis/steering/regulation.hpp"
@@ -18,162 +16,170 @@ const std::vector<std::string>& SectionNames() {
 }
 
 namespace {
-nlohmann::json Optional(const std::optional<double>& v, double scale = 1.0) {
-  return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
-}
+
+using D = units::Dimension;
+
 std::string Pass(bool ok) { return ok ? "pass" : "FAIL"; }
+
+// One case of the R79 effort test: its turn radius, the rim force it needs and the limit.
+void AddEffortCase(report::Array& rows, const std::string& what, std::optional<double> radius, double force,
+                   std::optional<double> limit, const std::string& result) {
+  rows.Row()
+      .Text("case", what)
+      .Add("radius", radius, D::kLength, "m")
+      .Add("rim_force", force, D::kForce, "N", 3)
+      .Add("limit", limit, D::kForce, "N")
+      .Text("result", result);
+}
+
 }  // namespace
 
 void AddRatios(Context& c) {
   const auto& l = c.layout;
   auto& rep = c.report;
+  auto& j = rep.data;
   const auto r = steering::AnalyseRatios(l, c.options.points, c.explain);
-  AddSummary(rep, "Overall ratio (on centre)", r.overall_ratio, "");
-  AddSummary(rep, "Turns lock to lock", r.turns_lock_to_lock, "");
-  if (l.params.type == steering::GearType::kRackAndPinion)
-    AddSummary(rep, "Rack gain", r.rack_gain * 1000.0, "mm/rev");
-  auto& j = rep.json;
-  j["overall_ratio"] = r.overall_ratio;
-  j["turns_lock_to_lock"] = r.turns_lock_to_lock;
-  j["ratios"] = {{"overall_ratio", r.overall_ratio},
-                 {"mean_ratio_to_lock", r.mean_ratio_to_lock},
-                 {"steering_wheel_at_lock_deg", Deg(r.steering_wheel_at_lock)},
-                 {"turns_lock_to_lock", r.turns_lock_to_lock},
-                 {"rack_gain_mm_per_rev", l.params.type == steering::GearType::kRackAndPinion
-                                              ? nlohmann::json(r.rack_gain * 1000.0)
-                                              : nlohmann::json(nullptr)},
-                 {"pinion_pcd_mm", Optional(r.pinion_pcd, 1000.0)},
-                 {"travel_lock_to_lock_mm", r.input_travel_lock_to_lock * 1000.0},
-                 {"pitman_sweep_deg", Optional(r.pitman_sweep, 57.29577951308232)},
-                 {"rim_force_per_torque_N_per_Nm", r.rim_force_per_torque}};
-  Curve curve{"ratio",
-              "Overall ratio against steering-wheel angle",
-              {"steering_wheel_deg", "inner_deg", "outer_deg", "local_ratio"},
-              {},
-              0,
-              {3},
-              "ratio"};
+  const bool rack = l.params.type == steering::GearType::kRackAndPinion;
+  j.Number("overall_ratio", r.overall_ratio).Number("turns_lock_to_lock", r.turns_lock_to_lock);
+  auto& ratios = j.Child("ratios");
+  ratios.Number("overall_ratio", r.overall_ratio)
+      .Number("mean_ratio_to_lock", r.mean_ratio_to_lock)
+      .Add("steering_wheel_at_lock", r.steering_wheel_at_lock, D::kAngle, "deg")
+      .Number("turns_lock_to_lock", r.turns_lock_to_lock)
+      // Rack travel per pinion revolution: a length (per revolution).
+      .Add("rack_gain", rack ? std::optional(r.rack_gain) : std::nullopt, D::kLength, "mm")
+      .LegacyKey("rack_gain_mm_per_rev")
+      .Add("pinion_pcd", r.pinion_pcd, D::kLength, "mm")
+      .Add("travel_lock_to_lock", r.input_travel_lock_to_lock, D::kLength, "mm")
+      .Add("pitman_sweep", r.pitman_sweep, D::kAngle, "deg")
+      .Number("rim_force_per_torque_N_per_Nm", r.rim_force_per_torque);
+  auto& curve = ratios.Rows("curve");
   for (const auto& q : r.curve)
-    curve.rows.push_back({Deg(q.steering_wheel), Deg(q.inner), Deg(q.outer), q.local_ratio});
-  rep.curves.push_back(std::move(curve));
+    curve.Row()
+        .Add("steering_wheel", q.steering_wheel, D::kAngle, "deg")
+        .Add("inner", q.inner, D::kAngle, "deg")
+        .Add("outer", q.outer, D::kAngle, "deg")
+        .Number("local_ratio", q.local_ratio);
+  rep.curves.push_back({"ratio", "Overall ratio against steering-wheel angle", "ratios.curve", "steering_wheel",
+                        {"local_ratio"}, "ratio", {}, {}});
+  rep.AddHeadline("Overall ratio (on centre)", {"overall_ratio"})
+      .AddHeadline("Turns lock to lock", {"turns_lock_to_lock"});
+  if (rack) rep.AddHeadline("Rack gain", {"ratios.rack_gain"}, "per revolution");
 
   // Regulations: R79 efforts from the 10 km/h turn, the turning circle where a limit applies.
   const auto g = steering::CheckSteeringRegulations(l, c.parking.steering_wheel_torque, c.explain);
-  TextTable t{"Steering requirements (UN R79 effort, category " + g.limits.category + ")",
-              {"case", "radius m", "rim force N", "limit N", "result"},
-              {}};
-  t.rows.push_back({"intact (assisted), 10 km/h", Cell(g.limits.intact_radius), Cell(g.intact_rim_force, 3),
-                    Cell(g.limits.intact_effort), Pass(g.intact_ok)});
-  t.rows.push_back({"assistance failed, 10 km/h", Cell(g.limits.failed_radius), Cell(g.failed_rim_force, 3),
-                    Cell(g.limits.failed_effort), Pass(g.failed_ok)});
-  t.rows.push_back(
-      {"parking at full lock (unassisted, informative)", "-", Cell(g.parking_rim_force, 3), "-", "-"});
+  auto& reg = j.Child("regulation");
+  reg.Text("standard", "UN R79 (steering effort), EU 1230/2012 (turning circle)")
+      .Text("vehicle_category", g.limits.category)
+      .Add("intact_rim_force", g.intact_rim_force, D::kForce, "N", 3)
+      .Add("intact_limit", g.limits.intact_effort, D::kForce, "N")
+      .Add("intact_radius", g.limits.intact_radius, D::kLength, "m")
+      .Flag("intact_ok", g.intact_ok)
+      .Add("failed_rim_force", g.failed_rim_force, D::kForce, "N", 3)
+      .Add("failed_limit", g.limits.failed_effort, D::kForce, "N")
+      .Add("failed_radius", g.limits.failed_radius, D::kLength, "m")
+      .Flag("failed_ok", g.failed_ok)
+      .Flag("reaches_intact_radius", g.reaches_intact_radius)
+      .Add("parking_rim_force", g.parking_rim_force, D::kForce, "N", 3)
+      .Add("outer_turning_radius", g.outer_turning_radius, D::kLength, "m", 3)
+      .Add("max_outer_turning_radius", g.limits.max_outer_turning_radius, D::kLength, "m");
+  if (g.turning_circle_ok)
+    reg.Flag("turning_circle_ok", *g.turning_circle_ok);
+  else
+    reg.Null("turning_circle_ok");
+  auto& cases = reg.Rows("effort_cases");
+  AddEffortCase(cases, "intact (assisted), 10 km/h", g.limits.intact_radius, g.intact_rim_force,
+                g.limits.intact_effort, Pass(g.intact_ok));
+  AddEffortCase(cases, "assistance failed, 10 km/h", g.limits.failed_radius, g.failed_rim_force,
+                g.limits.failed_effort, Pass(g.failed_ok));
+  AddEffortCase(cases, "parking at full lock (unassisted, informative)", std::nullopt, g.parking_rim_force,
+                std::nullopt, "-");
+  rep.tables.push_back({"Steering requirements (UN R79 effort, category " + g.limits.category + ")",
+                        "regulation.effort_cases",
+                        {{"case", "case"},
+                         {"radius", "radius m"},
+                         {"rim_force", "rim force N"},
+                         {"limit", "limit N"},
+                         {"result", "result"}}});
   if (g.limits.max_outer_turning_radius)
-    t.rows.push_back({"outer turning radius (EU 1230/2012)", Cell(g.outer_turning_radius, 3), "-",
-                      Cell(*g.limits.max_outer_turning_radius) + " m", Pass(*g.turning_circle_ok)});
-  rep.tables.push_back(std::move(t));
+    rep.AddHeadline("Outer turning radius (EU 1230/2012)",
+                    {"regulation.outer_turning_radius", "regulation.max_outer_turning_radius"},
+                    "{0} (limit {1}: " + Pass(*g.turning_circle_ok) + ")");
   if (!g.reaches_intact_radius)
     rep.warnings.push_back(
         "the lock cannot reach the R79 test radius of 12 m; the intact test runs at full lock");
-  j["regulation"] = {{"standard", "UN R79 (steering effort), EU 1230/2012 (turning circle)"},
-                     {"vehicle_category", g.limits.category},
-                     {"intact_rim_force_N", g.intact_rim_force},
-                     {"intact_limit_N", g.limits.intact_effort},
-                     {"intact_radius_m", g.limits.intact_radius},
-                     {"intact_ok", g.intact_ok},
-                     {"failed_rim_force_N", g.failed_rim_force},
-                     {"failed_limit_N", g.limits.failed_effort},
-                     {"failed_radius_m", g.limits.failed_radius},
-                     {"failed_ok", g.failed_ok},
-                     {"reaches_intact_radius", g.reaches_intact_radius},
-                     {"parking_rim_force_N", g.parking_rim_force},
-                     {"outer_turning_radius_m", g.outer_turning_radius},
-                     {"max_outer_turning_radius_m", Optional(g.limits.max_outer_turning_radius)},
-                     {"turning_circle_ok",
-                      g.turning_circle_ok ? nlohmann::json(*g.turning_circle_ok) : nlohmann::json(nullptr)}};
 }
 
 void AddAckermann(Context& c) {
   const auto& l = c.layout;
   auto& rep = c.report;
+  auto& j = rep.data;
   steering::AckermannOptions o;
   o.points = c.options.points;
   o.optimise_range = c.options.optimise_range;
   const auto r = steering::AnalyseAckermann(l, o, c.explain);
-  AddSummary(rep, "Turning circle, kerb to kerb", r.turning_circle.kerb_to_kerb, "m");
-  if (r.turning_circle.wall_to_wall)
-    AddSummary(rep, "Turning circle, wall to wall", *r.turning_circle.wall_to_wall, "m");
-  AddSummary(rep, "Ackermann at lock", r.ackermann_pct, "%", 3);
-  rep.summary.back().second += " (outer " + Cell(Deg(r.lock_outer_actual)) + " deg, ideal " +
-                               Cell(Deg(r.lock_outer_ideal)) + " deg, inner " + Cell(Deg(r.lock_inner)) +
-                               " deg)";
+  const std::string linkage = l.linkage.kind() == steering::LinkageKind::kFourBar ? "four-bar" : "six-bar";
+  j.Add("turning_circle_kerb", r.turning_circle.kerb_to_kerb, D::kLength, "m")
+      .Add("turning_circle_wall", r.turning_circle.wall_to_wall, D::kLength, "m")
+      .Number("ackermann_pct", r.ackermann_pct, 3);
+  auto& curve = j.Rows("ackermann_curve");
+  for (const auto& p : r.curve)
+    curve.Row()
+        .Add("inner", p.inner, D::kAngle, "deg")
+        .Add("outer_ideal", p.outer_ideal, D::kAngle, "deg")
+        .Add("outer_actual", p.outer_actual, D::kAngle, "deg")
+        .Add("error", p.error, D::kAngle, "deg", 3)
+        .Add("steering_wheel", p.steering_wheel, D::kAngle, "deg")
+        .Add("travel", p.input, D::kLength, "mm");
+  auto opt = [&](double v) { return r.optimum ? std::optional(v) : std::nullopt; };
+  const steering::ArmAngleOptimum none{};
+  const auto& best = r.optimum ? *r.optimum : none;
+  j.Child("ackermann")
+      .Text("linkage", linkage)
+      .Add("kingpin_track", l.kingpin_track, D::kLength, "m")
+      .Add("track_rod_length", r.track_rod_length, D::kLength, "mm")
+      .Add("lock_inner", r.lock_inner, D::kAngle, "deg")
+      .Add("lock_outer_actual", r.lock_outer_actual, D::kAngle, "deg")
+      .Add("lock_outer_ideal", r.lock_outer_ideal, D::kAngle, "deg")
+      .Number("ackermann_pct", r.ackermann_pct, 3)
+      .Add("max_abs_error", r.max_abs_error, D::kAngle, "deg", 3)
+      .Add("rms_error", r.rms_error, D::kAngle, "deg", 3)
+      .Add("dead_centre_inner", r.max_inner_reach, D::kAngle, "deg")
+      .Add("min_transmission_angle", r.min_transmission_angle, D::kAngle, "deg", 3)
+      .Add("turning_circle_kerb", r.turning_circle.kerb_to_kerb, D::kLength, "m")
+      .Add("turning_circle_kerb_ideal", r.turning_circle_ideal.kerb_to_kerb, D::kLength, "m")
+      .Add("turning_circle_wall", r.turning_circle.wall_to_wall, D::kLength, "m")
+      .Add("optimum_arm_angle", opt(best.arm_angle), D::kAngle, "deg")
+      .Add("optimum_rms_error", opt(best.rms_error), D::kAngle, "deg", 3)
+      .Add("current_rms_error", opt(best.current_rms_error), D::kAngle, "deg", 3)
+      .Add("optimise_range", opt(best.range), D::kAngle, "deg")
+      .Add("steering_arm_angle", l.params.steering_arm_angle, D::kAngle, "deg");
+  rep.AddHeadline("Turning circle, kerb to kerb", {"turning_circle_kerb"});
+  if (r.turning_circle.wall_to_wall) rep.AddHeadline("Turning circle, wall to wall", {"turning_circle_wall"});
+  rep.AddHeadline("Ackermann at lock",
+                  {"ackermann_pct", "ackermann.lock_outer_actual", "ackermann.lock_outer_ideal",
+                   "ackermann.lock_inner"},
+                  "{0} % (outer {1}, ideal {2}, inner {3})");
   if (r.optimum)
-    rep.summary.emplace_back("Arm angle of least error",
-                             Cell(Deg(r.optimum->arm_angle)) + " deg (RMS error " +
-                                 Cell(Deg(r.optimum->rms_error), 3) + " deg, now " +
-                                 Cell(Deg(r.optimum->current_rms_error), 3) + " deg at " +
-                                 Cell(Deg(l.params.steering_arm_angle)) + " deg)");
-  auto& j = rep.json;
-  j["turning_circle_kerb_m"] = r.turning_circle.kerb_to_kerb;
-  j["turning_circle_wall_m"] = Optional(r.turning_circle.wall_to_wall);
-  j["ackermann_pct"] = r.ackermann_pct;
-  nlohmann::json curve = nlohmann::json::array();
-  Curve csv{
-      "ackermann",
-      "Ackermann error over the lock range (inner wheel from straight ahead to lock)",
-      {"inner_deg", "outer_ideal_deg", "outer_actual_deg", "error_deg", "steering_wheel_deg", "travel_mm"},
-      {},
-      0,
-      {1, 2},
-      "outer angle (deg)"};
-  for (const auto& p : r.curve) {
-    curve.push_back({{"inner_deg", Deg(p.inner)},
-                     {"outer_ideal_deg", Deg(p.outer_ideal)},
-                     {"outer_actual_deg", Deg(p.outer_actual)},
-                     {"error_deg", Deg(p.error)}});
-    csv.rows.push_back({Deg(p.inner), Deg(p.outer_ideal), Deg(p.outer_actual), Deg(p.error),
-                        Deg(p.steering_wheel), p.input * 1000.0});
-  }
-  j["ackermann_curve"] = curve;
-  j["ackermann"] = {
-      {"linkage", l.linkage.kind() == steering::LinkageKind::kFourBar ? "four-bar" : "six-bar"},
-      {"kingpin_track_m", l.kingpin_track},
-      {"track_rod_length_mm", r.track_rod_length * 1000.0},
-      {"lock_inner_deg", Deg(r.lock_inner)},
-      {"lock_outer_actual_deg", Deg(r.lock_outer_actual)},
-      {"lock_outer_ideal_deg", Deg(r.lock_outer_ideal)},
-      {"ackermann_pct", r.ackermann_pct},
-      {"max_abs_error_deg", Deg(r.max_abs_error)},
-      {"rms_error_deg", Deg(r.rms_error)},
-      {"dead_centre_inner_deg", Deg(r.max_inner_reach)},
-      {"min_transmission_angle_deg", Deg(r.min_transmission_angle)},
-      {"turning_circle_kerb_m", r.turning_circle.kerb_to_kerb},
-      {"turning_circle_kerb_ideal_m", r.turning_circle_ideal.kerb_to_kerb},
-      {"turning_circle_wall_m", Optional(r.turning_circle.wall_to_wall)},
-      {"optimum_arm_angle_deg",
-       r.optimum ? nlohmann::json(Deg(r.optimum->arm_angle)) : nlohmann::json(nullptr)},
-      {"optimum_rms_error_deg",
-       r.optimum ? nlohmann::json(Deg(r.optimum->rms_error)) : nlohmann::json(nullptr)},
-      {"current_rms_error_deg",
-       r.optimum ? nlohmann::json(Deg(r.optimum->current_rms_error)) : nlohmann::json(nullptr)},
-      {"optimise_range_deg", r.optimum ? nlohmann::json(Deg(r.optimum->range)) : nlohmann::json(nullptr)}};
-  TextTable t{"Ackermann error (" +
-                  std::string(l.linkage.kind() == steering::LinkageKind::kFourBar ? "four-bar" : "six-bar") +
-                  " linkage)",
-              {"inner deg", "outer ideal deg", "outer actual deg", "error deg", "steering wheel deg"},
-              {}};
-  const std::size_t step = std::max<std::size_t>(1, r.curve.size() / 8);
-  for (std::size_t i = 0; i < r.curve.size(); i += step) {
-    const auto& p = r.curve[i];
-    t.rows.push_back({Cell(Deg(p.inner)), Cell(Deg(p.outer_ideal)), Cell(Deg(p.outer_actual)),
-                      Cell(Deg(p.error), 3), Cell(Deg(p.steering_wheel))});
-  }
-  rep.tables.push_back(std::move(t));
-  rep.curves.push_back(std::move(csv));
-  if (Deg(r.min_transmission_angle) < 20.0)
-    rep.warnings.push_back("the steering linkage's transmission angle falls to " +
-                           Cell(Deg(r.min_transmission_angle), 3) +
-                           " deg within the lock: close to a dead centre, the rod forces grow large");
+    rep.AddHeadline("Arm angle of least error",
+                    {"ackermann.optimum_arm_angle", "ackermann.optimum_rms_error", "ackermann.current_rms_error",
+                     "ackermann.steering_arm_angle"},
+                    "{0} (RMS error {1}, now {2} at {3})");
+  rep.tables.push_back({"Ackermann error (" + linkage + " linkage)",
+                        "ackermann_curve",
+                        {{"inner", "inner deg"},
+                         {"outer_ideal", "outer ideal deg"},
+                         {"outer_actual", "outer actual deg"},
+                         {"error", "error deg"},
+                         {"steering_wheel", "steering wheel deg"}},
+                        std::max<std::size_t>(1, r.curve.size() / 8)});
+  rep.curves.push_back({"ackermann", "Ackermann error over the lock range (inner wheel from straight ahead to lock)",
+                        "ackermann_curve", "inner", {"outer_ideal", "outer_actual"}, "outer angle (deg)",
+                        {"inner", "outer_ideal", "outer_actual", "error", "steering_wheel", "travel"}, {}});
+  const report::Quantity transmission{r.min_transmission_angle, D::kAngle, "deg", 3};
+  if (transmission.Display() < 20.0)
+    rep.warnings.push_back("the steering linkage's transmission angle falls to " + transmission.Text() +
+                           " within the lock: close to a dead centre, the rod forces grow large");
 }
 
 void AddGeometry(Context& c) {
@@ -183,54 +189,47 @@ void AddGeometry(Context& c) {
   o.friction_torque = c.options.column_friction;
   o.points = std::min(c.options.points, 41);
   const auto g = steering::AnalyseGeometry(l, o, c.explain);
-  TextTable t{"Steering-axis geometry (book section 2.6)", {"quantity", "value"}, {}};
-  t.rows = {{"kingpin inclination", Cell(Deg(g.kingpin_inclination)) + " deg"},
-            {"castor", Cell(Deg(g.castor)) + " deg"},
-            {"kingpin offset at ground (scrub radius)", Cell(g.kingpin_offset * 1000.0) + " mm"},
-            {"castor trail", Cell(g.castor_trail * 1000.0) + " mm"},
-            {"kingpin offset at the hub", Cell(g.hub_offset * 1000.0) + " mm"},
-            {"disturbing-force lever arm r_a", Cell(g.hub_lever * 1000.0) + " mm"},
-            {"castor offset at the hub", Cell(g.castor_offset_at_hub * 1000.0) + " mm"}};
-  if (g.return_dead_band)
-    t.rows.push_back({"return dead band (inner angle)", "below " + Cell(Deg(*g.return_dead_band)) + " deg"});
+  auto& j = rep.data.Child("geometry");
+  j.Add("kingpin_inclination", g.kingpin_inclination, D::kAngle, "deg")
+      .Add("castor", g.castor, D::kAngle, "deg")
+      .Add("kingpin_offset", g.kingpin_offset, D::kLength, "mm")
+      .Add("castor_trail", g.castor_trail, D::kLength, "mm")
+      .Add("hub_offset", g.hub_offset, D::kLength, "mm")
+      .Add("hub_lever", g.hub_lever, D::kLength, "mm")
+      .Add("castor_offset_at_hub", g.castor_offset_at_hub, D::kLength, "mm")
+      .Add("column_friction", c.options.column_friction, D::kTorque, "N m")
+      .Add("return_dead_band", g.return_dead_band, D::kAngle, "deg");
+  auto& returning = j.Rows("returnability");
+  for (const auto& q : g.returning)
+    returning.Row()
+        .Add("inner", q.inner, D::kAngle, "deg")
+        .Add("centring_moment", q.centring_moment, D::kTorque, "N m")
+        .Add("return_torque", q.return_torque, D::kTorque, "N m");
   if (g.torque_steer)
-    t.rows.push_back({"torque steer at full throttle (1st gear)",
-                      Cell(g.torque_steer->steering_wheel_torque, 3) + " N m"});
+    j.Child("torque_steer")
+        .Add("drive_torque_per_wheel", g.torque_steer->drive_torque_per_wheel, D::kTorque, "N m")
+        .Add("shaft_angle_left", g.torque_steer->shaft_angle_left, D::kAngle, "deg")
+        .Add("shaft_angle_right", g.torque_steer->shaft_angle_right, D::kAngle, "deg")
+        .Add("moment_left", g.torque_steer->moment_left, D::kTorque, "N m")
+        .Add("moment_right", g.torque_steer->moment_right, D::kTorque, "N m")
+        .Add("steering_wheel_torque", g.torque_steer->steering_wheel_torque, D::kTorque, "N m", 3);
+  else
+    j.Null("torque_steer");
+  report::Table t{"Steering-axis geometry (book section 2.6)", "", {}};
+  t.entries = {{"kingpin inclination", {"geometry.kingpin_inclination"}, ""},
+               {"castor", {"geometry.castor"}, ""},
+               {"kingpin offset at ground (scrub radius)", {"geometry.kingpin_offset"}, ""},
+               {"castor trail", {"geometry.castor_trail"}, ""},
+               {"kingpin offset at the hub", {"geometry.hub_offset"}, ""},
+               {"disturbing-force lever arm r_a", {"geometry.hub_lever"}, ""},
+               {"castor offset at the hub", {"geometry.castor_offset_at_hub"}, ""},
+               {"return dead band (inner angle)", {"geometry.return_dead_band"}, "below {0}"}};
+  if (g.torque_steer)
+    t.entries.push_back(
+        {"torque steer at full throttle (1st gear)", {"geometry.torque_steer.steering_wheel_torque"}, ""});
   rep.tables.push_back(std::move(t));
-  Curve curve{"returnability",
-              "Centring torque after a slow turn (10 km/h) against the inner angle",
-              {"inner_deg", "centring_moment_Nm", "return_torque_Nm"},
-              {},
-              0,
-              {2},
-              "torque (N m)"};
-  nlohmann::json jr = nlohmann::json::array();
-  for (const auto& q : g.returning) {
-    curve.rows.push_back({Deg(q.inner), q.centring_moment, q.return_torque});
-    jr.push_back({{"inner_deg", Deg(q.inner)},
-                  {"centring_moment_Nm", q.centring_moment},
-                  {"return_torque_Nm", q.return_torque}});
-  }
-  rep.curves.push_back(std::move(curve));
-  nlohmann::json ts = nullptr;
-  if (g.torque_steer)
-    ts = {{"drive_torque_per_wheel_Nm", g.torque_steer->drive_torque_per_wheel},
-          {"shaft_angle_left_deg", Deg(g.torque_steer->shaft_angle_left)},
-          {"shaft_angle_right_deg", Deg(g.torque_steer->shaft_angle_right)},
-          {"moment_left_Nm", g.torque_steer->moment_left},
-          {"moment_right_Nm", g.torque_steer->moment_right},
-          {"steering_wheel_torque_Nm", g.torque_steer->steering_wheel_torque}};
-  rep.json["geometry"] = {{"kingpin_inclination_deg", Deg(g.kingpin_inclination)},
-                          {"castor_deg", Deg(g.castor)},
-                          {"kingpin_offset_mm", g.kingpin_offset * 1000.0},
-                          {"castor_trail_mm", g.castor_trail * 1000.0},
-                          {"hub_offset_mm", g.hub_offset * 1000.0},
-                          {"hub_lever_mm", g.hub_lever * 1000.0},
-                          {"castor_offset_at_hub_mm", g.castor_offset_at_hub * 1000.0},
-                          {"column_friction_Nm", c.options.column_friction},
-                          {"return_dead_band_deg", Optional(g.return_dead_band, 57.29577951308232)},
-                          {"returnability", jr},
-                          {"torque_steer", ts}};
+  rep.curves.push_back({"returnability", "Centring torque after a slow turn (10 km/h) against the inner angle",
+                        "geometry.returnability", "inner", {"return_torque"}, "torque (N m)", {}, {}});
 }
 
 }  // namespace chassis::cli::steering_report

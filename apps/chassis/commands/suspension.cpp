@@ -53,6 +53,11 @@ void Register(CLI::App& app) {
     suspension::SuspensionOptions o;
     o.lateral_acceleration = std::abs(ParseOption("--ay", args->ay, units::Dimension::kAcceleration));
     o.longitudinal_acceleration = ParseOption("--ax", args->ax, units::Dimension::kAcceleration);
+    // The plausible range of a car's accelerations: about 3 g (30 m/s^2) either way.
+    if (!(o.lateral_acceleration <= 30.0))
+      throw InputError("--ay " + args->ay + " is outside [0, 3.06g] (30 m/s^2)");
+    if (!(std::abs(o.longitudinal_acceleration) <= 30.0))
+      throw InputError("--ax " + args->ax + " is outside [-3.06g, 3.06g] (30 m/s^2 either way)");
     o.sweep.heave_points = args->points;
     if (!args->frequency.empty())
       o.target_frequency = ParseOption("--ride-frequency", args->frequency, units::Dimension::kFrequency);

@@ -56,12 +56,23 @@ std::vector<std::vector<std::string>> PivotCells(const Array& rows, const Pivot&
 std::string HeadlineText(const Report& report, const Headline& h) {
   std::string out;
   bool absent = false;
+  std::vector<std::string> texts;
   for (std::size_t k = 0; k < h.values.size(); ++k) {
     const auto v = Resolve(report.data, h.values[k]);
     if (const auto* q = std::get_if<Quantity>(&*v); q && !q->si) absent = true;
-    out += (k ? ", " : "") + CellText(*v, true);
+    texts.push_back(CellText(*v, true));
+    out += (k ? ", " : "") + texts.back();
   }
   if (absent && h.values.size() == 1) return "not reached";
+  if (h.note.find("{0}") != std::string::npos) {  // a sentence with the values in their places
+    std::string s = h.note;
+    for (std::size_t k = 0; k < texts.size(); ++k) {
+      const std::string mark = "{" + std::to_string(k) + "}";
+      for (auto at = s.find(mark); at != std::string::npos; at = s.find(mark, at + texts[k].size()))
+        s.replace(at, mark.size(), texts[k]);
+    }
+    return s;
+  }
   return h.note.empty() ? out : out + " " + h.note;
 }
 

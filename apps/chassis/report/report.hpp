@@ -25,7 +25,8 @@ struct Ref {
 struct Headline {
   std::string label;
   std::vector<Ref> values;
-  std::string note;  ///< text after the values, e.g. "in gear 5 (at the redline)"
+  std::string note;  ///< text after the values, e.g. "in gear 5 (at the redline)"; or, when it holds "{0}", the
+                     ///< whole line with value k in place of each "{k}": "{0} (outer {1}, ideal {2})"
 };
 
 /// A column of a table: the field of each row (by stem or key) and its heading ("" = the stem and unit).

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "chassis/core/constants.hpp"
 #include "chassis/core/explain.hpp"
 
 namespace chassis::mechanics {
@@ -18,7 +19,7 @@ struct CoastDownSample {
 struct CoastDownFitOptions {
   double effective_mass = 0.0;  ///< m_eff in kg of the coasting vehicle (wheels' inertia included), > 0
   double mass = 0.0;            ///< m in kg, for C_R = F0 / (m g), > 0
-  double air_density = 1.225;   ///< rho in kg/m^3, for C_D A = 2 F2 / rho, > 0
+  double air_density = kSeaLevelAirDensity;  ///< rho in kg/m^3, for C_D A = 2 F2 / rho, > 0
   double frontal_area = 0.0;    ///< A in m^2 to report C_D = C_D A / A; 0 to skip
   int max_iterations = 100;     ///< of Levenberg-Marquardt, [1, 10000]
 };

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "chassis/core/constants.hpp"
 #include "chassis/core/interpolation.hpp"
 #include "chassis/core/parameter_check.hpp"
 
@@ -40,7 +41,7 @@ struct AeroParameters {
   double centre_of_pressure_height = 0.0;  ///< h_a in m above the ground where drag acts, [0, 5]
   double lift_coefficient_front = 0.0;     ///< C_Lf, positive up, [-5, 5]
   double lift_coefficient_rear = 0.0;      ///< C_Lr, positive up, [-5, 5]
-  double air_density = 1.225;              ///< rho in kg/m^3, [0.1, 2]
+  double air_density = kSeaLevelAirDensity;  ///< rho in kg/m^3, [0.1, 2]
 };
 
 struct TyreParameters {

@@ -18,6 +18,7 @@
 
 #include <optional>
 
+#include "chassis/core/constants.hpp"
 #include "chassis/core/explain.hpp"
 #include "chassis/steering/steering_layout.hpp"
 
@@ -46,7 +47,8 @@ struct ComplianceSteerResult {
 /// @param braking_deceleration  m/s^2, >= 0, shared between the axles by the dynamic loads (ideal
 /// distribution)
 std::optional<ComplianceSteerResult> AnalyseComplianceSteer(const SteeringLayout& layout,
-                                                            double braking_deceleration = 0.5 * 9.80665,
+                                                            double braking_deceleration = 0.5 *
+                                                                                          kStandardGravity,
                                                             Explanation* explain = nullptr);
 
 }  // namespace chassis::steering

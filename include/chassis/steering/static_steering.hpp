@@ -72,7 +72,7 @@ struct StaticSteeringResult {
   double effective_radius = 0.0;      ///< h in m
   double d_over_a = 0.0;              ///< |d| / a
   double scrub_friction = 0.0;        ///< mu_e
-  std::string scrub_friction_source;  ///< "--scrub-friction", "steering.scrub_friction" or "default curve"
+  std::string scrub_friction_source;  ///< "option" (StaticSteeringOptions), "steering.scrub_friction" or "default curve"
   bool right_turn = true;
   StaticWheel left, right;
   double input_force = 0.0;            ///< N the rack or centre (drag) link applies: the book's F = F1 + F2

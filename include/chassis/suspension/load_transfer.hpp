@@ -15,6 +15,7 @@
 /// K_r). Moment balance, the property the tests check: sum over axles of dF T = m A_y h + m_s g d phi, which
 /// is m A_y h (the rigid vehicle of chapter 1) when the roll stiffness is infinite.
 
+#include "chassis/core/constants.hpp"
 #include "chassis/core/explain.hpp"
 #include "chassis/mechanics/vehicle.hpp"
 
@@ -56,7 +57,7 @@ struct AxleLoadTransfer {
 
 struct LateralLoadTransferOptions {
   bool roll_cg_shift = true;  ///< include m_s g d in Eq. 3.18 (the book does)
-  double gravity = 9.80665;   ///< g in m/s^2 (the book's examples use 9.81)
+  double gravity = kStandardGravity;  ///< g in m/s^2 (the book's examples use 9.81)
 };
 
 struct LateralLoadTransfer {

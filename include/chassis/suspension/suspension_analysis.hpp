@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "chassis/core/constants.hpp"
 #include "chassis/core/explain.hpp"
 #include "chassis/mechanics/vehicle.hpp"
 #include "chassis/suspension/anti_pitch.hpp"
@@ -27,8 +28,9 @@
 namespace chassis::suspension {
 
 struct SuspensionOptions {
-  double lateral_acceleration = 0.5 * 9.80665;        ///< A_y in m/s^2 for the load transfer, [0, 30]
-  double longitudinal_acceleration = -0.5 * 9.80665;  ///< A_x in m/s^2 for the pitch, [-30, 30]; < 0 braking
+  double lateral_acceleration = 0.5 * kStandardGravity;  ///< A_y in m/s^2 for the load transfer, [0, 30]
+  double longitudinal_acceleration =
+      -0.5 * kStandardGravity;  ///< A_x in m/s^2 for the pitch, [-30, 30]; < 0 braking
   SweepOptions sweep;
   /// A target ride frequency of the sprung corners, Hz in (0, 5]: reports the wheel and spring rates that
   /// give it (book Sect. 3.9.1).
