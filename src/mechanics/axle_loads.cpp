@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 
 namespace chassis::mechanics {
 
@@ -33,12 +34,16 @@ AxleLoads DynamicAxleLoads(const Vehicle& v, double acceleration, double speed, 
   out.transfer = m * g * b / L - out.front;
 
   if (explain) {
-    const double deg = 180.0 / kPi;
-    const std::vector<ExplainValue> inputs = {{"m", m, "kg"},         {"theta", road.grade * deg, "deg"},
-                                              {"a_x", acceleration, "m/s^2"}, {"a", a, "m"},
-                                              {"b", b, "m"},          {"h", h, "m"},
-                                              {"L", L, "m"},          {"D", drag, "N"},
-                                              {"h_a", h_a, "m"},      {"L_f", lift_f, "N"}};
+    const std::vector<ExplainValue> inputs = {{"m", m, "kg"},
+                                              Shown("theta", road.grade, units::Dimension::kAngle, "deg"),
+                                              {"a_x", acceleration, "m/s^2"},
+                                              {"a", a, "m"},
+                                              {"b", b, "m"},
+                                              {"h", h, "m"},
+                                              {"L", L, "m"},
+                                              {"D", drag, "N"},
+                                              {"h_a", h_a, "m"},
+                                              {"L_f", lift_f, "N"}};
     explain->Add({"Front axle load", "book Eqs. 1.15-1.24 (moments about the rear contact)",
                   "N_1 = [m g cos(theta) b - (m g sin(theta) + m a_x) h - D h_a] / L - L_f", inputs,
                   {"N_1", out.front, "N"}, ""});

@@ -90,9 +90,11 @@ CoastDownResult SimulateCoastDown(const StraightLineModel& model, double initial
 
   if (explain) {
     explain->Section("Coasting (book section 1.3.3)");
-    explain->Add({"Free-wheel slope", "book section 1.3.3 worked example", "tan(theta) = C_R",
+    explain->Add({"Free-wheel slope",
+                  "book section 1.3.3 worked example",
+                  "tan(theta) = C_R",
                   {{"C_R", v.tyres.rolling_resistance, ""}},
-                  {"theta", r.free_wheel_slope * 180.0 / kPi, "deg"},
+                  Shown("theta", r.free_wheel_slope, units::Dimension::kAngle, "deg"),
                   v.tyres.rolling_resistance > 0.0
                       ? "a gradient of 1 in " + text::FormatNumber(1.0 / v.tyres.rolling_resistance, 5)
                       : std::string()});

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 
 namespace chassis::mechanics {
 
@@ -30,7 +31,7 @@ AxleLoads DAlembertAxleLoads(const Vehicle& v, double acceleration, double speed
 
   if (explain) {
     const std::vector<ExplainValue> inputs = {{"m", m, "kg"},
-                                              {"theta", road.grade * 180.0 / kPi, "deg"},
+                                              Shown("theta", road.grade, units::Dimension::kAngle, "deg"),
                                               {"a_x", acceleration, "m/s^2"},
                                               {"a", a, "m"},
                                               {"b", b, "m"},

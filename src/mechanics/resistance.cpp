@@ -51,10 +51,14 @@ ResistanceBreakdown TractiveResistance(const Vehicle& v, double speed, const Roa
   r.total = r.gradient + r.aerodynamic + r.rolling;
 
   if (explain) {
-    const double deg = 180.0 / kPi;
-    explain->Add({"Gradient resistance", "book Eq. 1.3", "GR = m g sin(theta)",
-                  {{"m", m, "kg"}, {"g", kStandardGravity, "m/s^2"}, {"theta", road.grade * deg, "deg"}},
-                  {"GR", r.gradient, "N"}, ""});
+    explain->Add({"Gradient resistance",
+                  "book Eq. 1.3",
+                  "GR = m g sin(theta)",
+                  {{"m", m, "kg"},
+                   {"g", kStandardGravity, "m/s^2"},
+                   Shown("theta", road.grade, units::Dimension::kAngle, "deg")},
+                  {"GR", r.gradient, "N"},
+                  ""});
     explain->Add({"Aerodynamic drag",
                   "book Eq. 1.4",
                   "D = 1/2 rho C_D A (v + v_w)^2",
@@ -65,14 +69,23 @@ ResistanceBreakdown TractiveResistance(const Vehicle& v, double speed, const Roa
                    Shown("v_w", road.headwind, units::Dimension::kSpeed, "km/h")},
                   {"D", r.aerodynamic, "N"},
                   ""});
-    explain->Add({"Normal load with aerodynamic lift", "book Eq. 1.6 note", "N = m g cos(theta) - 1/2 rho (C_Lf + C_Lr) A (v + v_w)^2",
-                  {{"m", m, "kg"}, {"theta", road.grade * deg, "deg"},
+    explain->Add({"Normal load with aerodynamic lift",
+                  "book Eq. 1.6 note",
+                  "N = m g cos(theta) - 1/2 rho (C_Lf + C_Lr) A (v + v_w)^2",
+                  {{"m", m, "kg"},
+                   Shown("theta", road.grade, units::Dimension::kAngle, "deg"),
                    {"C_Lf + C_Lr", a.lift_coefficient_front + a.lift_coefficient_rear, ""}},
-                  {"N", r.normal_load, "N"}, ""});
-    explain->Add({"Rolling resistance", "book Eq. 1.6 and section 1.3.2.3", "RR = N (C_R + mu sin(alpha))",
-                  {{"N", r.normal_load, "N"}, {"C_R", speed == 0.0 ? v.tyres.starting_resistance : v.tyres.rolling_resistance, ""},
-                   {"mu", v.tyres.friction, ""}, {"alpha", road.cornering_steer_angle * deg, "deg"}},
-                  {"RR", r.rolling, "N"}, speed == 0.0 ? "at standstill the starting resistance applies" : ""});
+                  {"N", r.normal_load, "N"},
+                  ""});
+    explain->Add({"Rolling resistance",
+                  "book Eq. 1.6 and section 1.3.2.3",
+                  "RR = N (C_R + mu sin(alpha))",
+                  {{"N", r.normal_load, "N"},
+                   {"C_R", speed == 0.0 ? v.tyres.starting_resistance : v.tyres.rolling_resistance, ""},
+                   {"mu", v.tyres.friction, ""},
+                   Shown("alpha", road.cornering_steer_angle, units::Dimension::kAngle, "deg")},
+                  {"RR", r.rolling, "N"},
+                  speed == 0.0 ? "at standstill the starting resistance applies" : ""});
     explain->Add({"Total tractive resistance", "book Eq. 1.7", "TR = RR + D + GR",
                   {{"RR", r.rolling, "N"}, {"D", r.aerodynamic, "N"}, {"GR", r.gradient, "N"}},
                   {"TR", r.total, "N"}, ""});

@@ -18,6 +18,7 @@
 #include "chassis/core/text.hpp"
 #include "chassis/mechanics/acceleration_run.hpp"
 #include "chassis/mechanics/coasting.hpp"
+#include "chassis/mechanics/drive_traction.hpp"
 #include "chassis/mechanics/performance.hpp"
 #include "chassis/mechanics/resistance.hpp"
 #include "chassis/mechanics/traction_limit.hpp"
@@ -55,11 +56,7 @@ class StraightLineModel {
     friction_ = v.tyres.friction;
     m_c_ = ContactPatchMass(v);
     m_neutral_ = EffectiveMassNeutral(v);
-    switch (v.powertrain.drive) {
-      case DriveLayout::kFrontWheelDrive: share_front_ = 1.0; break;
-      case DriveLayout::kRearWheelDrive: share_front_ = 0.0; break;
-      case DriveLayout::kFourWheelDrive: share_front_ = v.powertrain.front_torque_share; break;
-    }
+    share_front_ = DriveDistributionOf(v).front_share;
     front_static_ = (normal_static_ * cg_b_ - gradient_ * cg_h_) / wheelbase_;
     rear_static_ = (normal_static_ * cg_a_ + gradient_ * cg_h_) / wheelbase_;
     h_a_per_l_ = h_a_ / wheelbase_;

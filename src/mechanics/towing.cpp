@@ -179,7 +179,7 @@ ParkingBrakeResult TowingParkingBrakeHold(const Vehicle& car, const Trailer& t, 
     return mu * (rear ? l.rear : l.front) - std::abs(l.ground_force);
   };
   auto steepest = [&](double direction) {
-    const double top = 89.0 * kPi / 180.0;
+    const double top = 89.0 * kDegree;
     if (slack(direction * top) >= 0.0) return top;
     double lo = 0.0, hi = top;
     for (int i = 0; i < 100; ++i) {

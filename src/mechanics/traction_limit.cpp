@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "chassis/mechanics/axle_loads.hpp"
+#include "chassis/mechanics/drive_traction.hpp"
 
 namespace chassis::mechanics {
 namespace {
@@ -29,12 +30,7 @@ TractionLimit DriveTractionLimit(const Vehicle& v, double effective_mass, double
   const double n_f = std::max(at_rest.front, 0.0);
   const double n_r = std::max(at_rest.rear, 0.0);
 
-  double share_front = 1.0;
-  switch (v.powertrain.drive) {
-    case DriveLayout::kFrontWheelDrive: share_front = 1.0; break;
-    case DriveLayout::kRearWheelDrive: share_front = 0.0; break;
-    case DriveLayout::kFourWheelDrive: share_front = v.powertrain.front_torque_share; break;
-  }
+  const double share_front = DriveDistributionOf(v).front_share;
   const double front = AxleLimit(n_f, -1.0, k, share_front, friction, resistance, effective_mass);
   const double rear = AxleLimit(n_r, +1.0, k, 1.0 - share_front, friction, resistance, effective_mass);
 

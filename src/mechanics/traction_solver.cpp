@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 
 namespace chassis::mechanics::detail {
@@ -14,7 +15,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxAcceleration = 30.0;         // m/s^2: beyond any tyre, the search range (the case limit)
-constexpr double kMaxGrade = 89.9 * kPi / 180.0;  // rad
+constexpr double kMaxGrade = 89.9 * kDegree;      // rad
 
 // One limit of the traction problem: slack(state) >= 0 while it holds, falling as a (or the grade) rises.
 struct Constraint {

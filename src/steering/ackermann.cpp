@@ -4,13 +4,14 @@
 #include <string>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
 namespace chassis::steering {
 namespace {
 
-std::string Deg(double rad) { return text::FormatNumber(rad * 180.0 / kPi, 5) + " deg"; }
+std::string Deg(double rad) { return ShownText(rad, units::Dimension::kAngle, "deg", 5); }
 
 void CheckLengths(double t, double L) {
   if (!(t > 0.0) || !std::isfinite(t)) throw InputError("the kingpin track must be > 0 m");

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -20,7 +21,7 @@ double Dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
 double Norm(Vec a) { return std::hypot(a.x, a.y); }
 Vec Polar(double r, double angle) { return {r * std::cos(angle), r * std::sin(angle)}; }
 
-std::string Deg(double rad) { return text::FormatNumber(rad * 180.0 / kPi, 4) + " deg"; }
+std::string Deg(double rad) { return ShownText(rad, units::Dimension::kAngle, "deg", 4); }
 std::string Mm(double m) { return text::FormatNumber(m * 1000.0, 4) + " mm"; }
 
 // Side s = +1 (left) or -1 (right). The arm direction at straight ahead: sigma (-cos b, -s sin b), with sigma

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/steering/rack_and_pinion.hpp"
@@ -75,12 +76,12 @@ BoxToRackResult ConvertBoxToRack(const BoxToRackInput& in, Explanation* explain)
       in.box_torque * in.box_efficiency * in.box_turns / (in.rack_efficiency * r.revolutions_standard);
   r.torque_change_standard_pct = 100.0 * (r.torque_standard / in.box_torque - 1.0);
   if (explain) {
-    const double deg = 180.0 / kPi;
     explain->Section("Replacing the box by a rack and pinion (book section 2.7.3 example)");
     explain->Add({"Rack travel",
                   "book section 2.7.3",
                   "L = 2 r_p sin(phi)",
-                  {{"r_p", in.pitman_arm_length * 1000.0, "mm"}, {"phi", in.pitman_half_sweep * deg, "deg"}},
+                  {{"r_p", in.pitman_arm_length * 1000.0, "mm"},
+                   Shown("phi", in.pitman_half_sweep, units::Dimension::kAngle, "deg")},
                   {"L", r.travel * 1000.0, "mm"},
                   "the rack must travel as far as the Pitman arm's end"});
     explain->Add({"Trial pinion",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/tyre/tyre_designation.hpp"
@@ -69,7 +70,7 @@ std::vector<ParameterIssue> CheckSteeringOnVehicle(const mechanics::Vehicle& v, 
   try {
     const LinkageState lock = linkage->AtInnerAngle(s.max_steer_inner, true);
     if (s.type == GearType::kBox)
-      c.Require(std::abs(lock.x) < s.pitman_arm_length * std::sin(80.0 * kPi / 180.0),
+      c.Require(std::abs(lock.x) < s.pitman_arm_length * std::sin(80.0 * kDegree),
                 "steering.pitman_arm_length",
                 "steering.pitman_arm_length = " + Mm(s.pitman_arm_length) + " cannot move the " +
                     (linkage->kind() == LinkageKind::kFourBar ? "drag link " : "centre link ") +

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 
 namespace chassis::suspension {
@@ -109,11 +110,10 @@ AntiPitchResult AnalyseAntiPitch(const AntiPitchInput& in) {
                                          {"k_wr", b.wheel_rate / 1000, "N/mm"}};
   if (f.tyre_rate) pitch_inputs.push_back({"k_tf", *f.tyre_rate / 1000, "N/mm"});
   if (b.tyre_rate) pitch_inputs.push_back({"k_tr", *b.tyre_rate / 1000, "N/mm"});
-  e.Add({"Pitch gradient under braking",
-         "book Sect. 3.11",
+  e.Add({"Pitch gradient under braking", "book Sect. 3.11",
          "theta/D = (m h / L) [ (1 - AD)/(2 k_wf) + 1/(2 k_tf) + (1 - AL_r)/(2 k_wr) + 1/(2 k_tr) ] / L",
          pitch_inputs,
-         {"theta/D", r.pitch_per_braking * 180.0 / kPi * kStandardGravity, "deg/g"},
+         Shown("theta/D", r.pitch_per_braking, units::Dimension::kAnglePerAcceleration, "deg/g"),
          f.tyre_rate && b.tyre_rate ? "" : "a tyre without tyre_rate is taken as rigid (1/k_t = 0)"});
   e.Add({"Anti-dive for zero pitch in braking",
          "book Sect. 3.11.1",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/parameter_check.hpp"
 
 namespace chassis::suspension {
@@ -63,7 +64,7 @@ void ExplainBarRollStiffness(const AntiRollBar& b, double track, double mr, cons
           {"MR", mr, ""},
           {"t", track * 1000.0, "mm"},
           {"a", b.arm_length * 1000.0, "mm"}},
-         {"K_bar", BarRollStiffness(b, track, mr) * kPi / 180.0, "N m/deg"},
+         Shown("K_bar", BarRollStiffness(b, track, mr), units::Dimension::kAngularStiffness, "N m/deg"),
          "arm bending and bush compliance neglected"});
 }
 

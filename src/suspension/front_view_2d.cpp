@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 
@@ -58,7 +59,7 @@ FrontViewLinkage MoveFrontView(const FrontViewLinkage& d, double angle) {
   const double h2 = ru * ru - along * along;
   if (h2 < 0.0)
     throw SolverError("front view: the upright cannot close at a lower-arm rotation of " +
-                      text::FormatNumber(angle * 180.0 / 3.14159265358979323846) + " deg");
+                      ShownText(angle, units::Dimension::kAngle, "deg") + "");
   const P ex = (1.0 / dist) * between, ey{-ex.z, ex.y};
   const P a = ui + along * ex + std::sqrt(h2) * ey, b = ui + along * ex - std::sqrt(h2) * ey;
   const P uo2 = Len(a - uo) < Len(b - uo) ? a : b;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/suspension/twist_beam.hpp"
@@ -42,10 +43,9 @@ KinematicSweep SweepKinematics(const KinematicSolver& solver, const AxleSuspensi
   CheckCount("heave_points", o.heave_points, 10001);
   CheckCount("roll_points", o.roll_points, 1001);
   CheckCount("steer_points", o.steer_points, 1001);
-  if (!(o.max_roll > 0.0 && o.max_roll <= 10.0 * 3.14159265358979323846 / 180.0))
-    throw InputError(
-        "kinematic sweep: max_roll = " + text::FormatNumber(o.max_roll * 180.0 / 3.14159265358979323846) +
-        " deg is outside (0, 10] deg");
+  if (!(o.max_roll > 0.0 && o.max_roll <= 10.0 * kDegree))
+    throw InputError("kinematic sweep: max_roll = " + ShownText(o.max_roll, units::Dimension::kAngle, "deg") +
+                     " is outside (0, 10] deg");
   const LinkageModel& m = solver.model();
   const bool axle = m.solid_axle;
   const bool twist = m.twist_beam.has_value();

@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/parameter_check.hpp"
 
@@ -119,9 +120,9 @@ LateralLoadTransfer AnalyseLateralLoadTransfer(const SprungMass& s, const AxleRo
               {"K_f", f.roll_stiffness, "N m/rad"},
               {"K_r", r.roll_stiffness, "N m/rad"},
               {"g", g, "m/s^2"}},
-             {"k_phi", out.roll_gradient * kStandardGravity * 180.0 / kPi, "deg/g"}));
+             Shown("k_phi", out.roll_gradient, units::Dimension::kAnglePerAcceleration, "deg/g")));
   e.Add(Step("Roll angle", "", "phi = k_phi A_y", {{"A_y", ay, "m/s^2"}},
-             {"phi", out.roll_angle * 180.0 / kPi, "deg"}));
+             Shown("phi", out.roll_angle, units::Dimension::kAngle, "deg")));
   for (const auto& [name, x, t, share, mu, hu] :
        {std::tuple{"front", f, out.front, b / l, f.unsprung_mass, f.unsprung_cg_height},
         std::tuple{"rear", r, out.rear, a / l, r.unsprung_mass, r.unsprung_cg_height}}) {

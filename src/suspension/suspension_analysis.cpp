@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "chassis/core/constants.hpp"
+#include "chassis/core/display.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/parameter_check.hpp"
+#include "chassis/mechanics/braking.hpp"
+#include "chassis/mechanics/drive_traction.hpp"
 #include "chassis/suspension/anti_roll_bar.hpp"
 #include "chassis/suspension/damper.hpp"
 #include "chassis/suspension/kinematic_solver.hpp"
@@ -24,14 +28,17 @@ ExplainStep Step(std::string title, std::string reference, std::string equation,
           std::move(inputs), std::move(result),    std::move(note)};
 }
 
-AxleAnalysis Kinematics(const AxleSuspension& s, const std::string& name, const SuspensionOptions& o) {
+// The axle's sweeps, from its linkage model; `solver` keeps the model for the member forces (built once).
+AxleAnalysis Kinematics(const AxleSuspension& s, const std::string& name, const SuspensionOptions& o,
+                        std::optional<KinematicSolver>& solver) {
   AxleAnalysis a;
   a.name = name;
   a.type = s.type;
   if (s.type == LinkageType::kLumped) return a;
   SweepOptions so = o.sweep;
   so.front_axle = name == "front";
-  a.kinematics = SweepKinematics(s, name, so);
+  solver.emplace(BuildLinkageModel(s, name));
+  a.kinematics = SweepKinematics(*solver, s, so);
   return a;
 }
 
@@ -54,7 +61,7 @@ AxleRates AxleRatesOf(const AxleSuspension& s, const KinematicSweep* k, double t
       e->Add(Step("Roll centre height, " + axle, "given (lumped axle)", "h_rc", {},
                   {"h_rc", r.roll_centre_height * kMm, "mm"}));
       e->Add(Step("Roll stiffness, " + axle, "given (lumped axle: springs and bar)", "K", {},
-                  {"K", r.roll_stiffness * kPi / 180.0, "N m/deg"}));
+                  Shown("K", r.roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg")));
     }
   } else {
     const CornerGeometry& g = k->design;
@@ -109,7 +116,7 @@ AxleRates AxleRatesOf(const AxleSuspension& s, const KinematicSweep* k, double t
     if (e)
       e->Add(Step("Roll stiffness of the springs, " + axle, "book Sect. 3.8", "K_s = k_w T^2 / 2",
                   {{"k_w", roll_rate / kMm, "N/mm"}, {"T", track * kMm, "mm"}},
-                  {"K_s", r.spring_roll_stiffness * kPi / 180.0, "N m/deg"}));
+                  Shown("K_s", r.spring_roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg")));
     if (s.anti_roll_bar) {
       const AntiRollBar& bar = *s.anti_roll_bar;
       const std::optional<double> mr = bar.motion_ratio ? bar.motion_ratio : k->roll_bar_motion_ratio;
@@ -126,15 +133,16 @@ AxleRates AxleRatesOf(const AxleSuspension& s, const KinematicSweep* k, double t
     r.roll_stiffness = r.spring_roll_stiffness + r.bar_roll_stiffness + r.beam_roll_stiffness;
     if (e && s.beam_roll_stiffness)
       e->Add(Step("Roll stiffness, " + axle, "book Sect. 3.4.2, 3.8", "K = K_s + K_bar + K_beam",
-                  {{"K_s", r.spring_roll_stiffness * kPi / 180.0, "N m/deg"},
-                   {"K_bar", r.bar_roll_stiffness * kPi / 180.0, "N m/deg"},
-                   {"K_beam", r.beam_roll_stiffness * kPi / 180.0, "N m/deg"}},
-                  {"K", r.roll_stiffness * kPi / 180.0, "N m/deg"}, "the twist beam's torsion given"));
+                  {Shown("K_s", r.spring_roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg"),
+                   Shown("K_bar", r.bar_roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg"),
+                   Shown("K_beam", r.beam_roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg")},
+                  Shown("K", r.roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg"),
+                  "the twist beam's torsion given"));
     else if (e)
       e->Add(Step("Roll stiffness, " + axle, "book Sect. 3.4.2, 3.8", "K = K_s + K_bar",
-                  {{"K_s", r.spring_roll_stiffness * kPi / 180.0, "N m/deg"},
-                   {"K_bar", r.bar_roll_stiffness * kPi / 180.0, "N m/deg"}},
-                  {"K", r.roll_stiffness * kPi / 180.0, "N m/deg"}));
+                  {Shown("K_s", r.spring_roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg"),
+                   Shown("K_bar", r.bar_roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg")},
+                  Shown("K", r.roll_stiffness, units::Dimension::kAngularStiffness, "N m/deg")));
   }
   if (s.tyre_rate) {
     r.ride_rate = RideRate(r.wheel_rate, *s.tyre_rate);
@@ -183,8 +191,9 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
   c.ThrowIfAny();
   SuspensionResult out;
   out.longitudinal_acceleration = o.longitudinal_acceleration;
-  out.front = Kinematics(s.front, "front", o);
-  out.rear = Kinematics(s.rear, "rear", o);
+  std::optional<KinematicSolver> front_solver, rear_solver;
+  out.front = Kinematics(s.front, "front", o, front_solver);
+  out.rear = Kinematics(s.rear, "rear", o, rear_solver);
 
   AxleRoll front{v.dimensions.track_front, 0.0, 1.0, 2.0 * s.front.unsprung_mass, UnsprungCgHeight(s.front)};
   AxleRoll rear{v.dimensions.track_rear, 0.0, 1.0, 2.0 * s.rear.unsprung_mass, UnsprungCgHeight(s.rear)};
@@ -259,29 +268,20 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
   ap.mass = v.mass.total;
   ap.cg_height = v.mass.cg_height;
   ap.wheelbase = l;
-  const double b = l - v.mass.cg_to_front_axle;
   const double deceleration = std::max(0.0, -o.longitudinal_acceleration);
   if (v.brakes && v.brakes->front_share) {
     out.brake_front_share = *v.brakes->front_share;
   } else {
-    out.brake_front_share = std::clamp((b + v.mass.cg_height * deceleration / g) / l, 0.0, 1.0);
+    // The ideal balance: both axles at the same friction demand (book Sect. 1.6, mechanics/braking.hpp).
+    out.brake_front_share =
+        std::clamp(mechanics::IdealBrakeDistribution(v, deceleration).front_share, 0.0, 1.0);
     out.brake_share_ideal = true;
     out.notes.push_back("no [brakes] front_share: the anti-dive uses the ideal brake balance at " +
                         FormatQuantity(deceleration / g, Dimension::kDimensionless, "") +
                         " g, beta = " + FormatQuantity(out.brake_front_share, Dimension::kDimensionless, ""));
   }
   ap.brake_front_share = out.brake_front_share;
-  switch (v.powertrain.drive) {
-    case mechanics::DriveLayout::kFrontWheelDrive:
-      ap.drive_front_share = 1.0;
-      break;
-    case mechanics::DriveLayout::kRearWheelDrive:
-      ap.drive_front_share = 0.0;
-      break;
-    case mechanics::DriveLayout::kFourWheelDrive:
-      ap.drive_front_share = v.powertrain.front_torque_share;
-      break;
-  }
+  ap.drive_front_share = mechanics::DriveDistributionOf(v).front_share;
   auto pitch_geometry = [&](const AxleAnalysis& a, const AxleSuspension& p) {
     AxlePitchGeometry x;
     if (a.kinematics) {
@@ -307,7 +307,7 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
                                                : "Pitch angle under acceleration (nose up)",
              "book Sect. 3.11", "theta = (theta / A_x) |A_x|",
              {{"A_x", o.longitudinal_acceleration, "m/s^2"}},
-             {"theta", out.pitch_angle * 180.0 / kPi, "deg"}));
+             Shown("theta", out.pitch_angle, units::Dimension::kAngle, "deg")));
 
   // Member forces of each linkage at design.
   e.Section("Forces in the suspension members");
@@ -315,7 +315,7 @@ SuspensionResult AnalyseSuspension(const mechanics::Vehicle& v, const Suspension
     const bool is_front = axle == &out.front;
     const AxleSuspension& p = is_front ? s.front : s.rear;
     if (!axle->kinematics) continue;
-    const KinematicSolver solver(BuildLinkageModel(p, axle->name));
+    const KinematicSolver& solver = is_front ? *front_solver : *rear_solver;
     const AxleLoadTransfer& lt = is_front ? out.load_transfer.front : out.load_transfer.rear;
     const double w = lt.static_wheel_load;
     const double dw = v.mass.total * std::abs(o.longitudinal_acceleration) * v.mass.cg_height / l / 2.0;

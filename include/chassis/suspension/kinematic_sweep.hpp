@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "chassis/core/display.hpp"
 #include "chassis/suspension/corner_geometry.hpp"
 #include "chassis/suspension/kinematic_solver.hpp"
 #include "chassis/suspension/suspension_parameters.hpp"
@@ -46,7 +47,7 @@ struct SteerPoint {
 struct SweepOptions {
   int heave_points = 33;                                   ///< points over rebound..bump, [3, 10001]
   int roll_points = 13;                                    ///< points over -max_roll..max_roll, [3, 1001]
-  double max_roll = 3.0 * 3.14159265358979323846 / 180.0;  ///< rad, (0, 10 deg]
+  double max_roll = 3.0 * kDegree;                         ///< rad, (0, 10 deg]
   int steer_points = 21;   ///< points over -rack_travel..rack_travel, [3, 1001]
   bool front_axle = true;  ///< sign of the wheelbase change: front x motion adds, rear subtracts
 };
