@@ -22,8 +22,12 @@ gtest_discover_tests(chassis_cli_tests DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY
                      PROPERTIES LABELS cli)
 
 # Every HTML page opened in a real browser (headless Chromium): no script error, every chart drawn with data. The
-# pages and a screenshot of each stay in the build folder (tests/cli/html) for people to look at.
-add_test(NAME cli.html_in_browser
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/html_browser_test.py $<TARGET_FILE:chassis_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/html)
-set_tests_properties(cli.html_in_browser PROPERTIES LABELS cli TIMEOUT 600)
+# pages and a screenshot of each stay in the build folder (tests/cli/html) for people to look at. In the release
+# build only: the browser's half of the test is the same in both, and the sanitizers see the page writer in the
+# CLI tests that write --html.
+if(NOT CHASSIS_SANITIZE)
+  add_test(NAME cli.html_in_browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/html_browser_test.py $<TARGET_FILE:chassis_cli>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/html)
+  set_tests_properties(cli.html_in_browser PROPERTIES LABELS cli TIMEOUT 900)
+endif()
