@@ -69,10 +69,12 @@ Recording ReadCsv(const std::string& path) {
   const double span = time.back() - time.front();
   const double dt = span / static_cast<double>(time.size() - 1);
   if (!(dt > 0.0)) throw InputError(path + ": the times do not increase");
+  // Every time within half a step of the uniform grid t0 + i dt: rounded times pass, gaps and jitter do not.
   for (std::size_t i = 1; i < time.size(); ++i)
-    if (std::abs(time[i] - time[i - 1] - dt) > 0.01 * dt)
-      throw InputError(path + ": the samples are not evenly spaced in time (at row " + std::to_string(i + 1) +
-                       " the step is " + text::FormatNumber(time[i] - time[i - 1]) + " s, the mean step " +
+    if (std::abs(time[i] - time.front() - static_cast<double>(i) * dt) > 0.5 * dt)
+      throw InputError(path + ": the samples are not evenly spaced in time (row " + std::to_string(i + 1) + " at " +
+                       text::FormatNumber(time[i]) + " s is more than half a step from " +
+                       text::FormatNumber(time.front() + static_cast<double>(i) * dt) + " s of a constant step " +
                        text::FormatNumber(dt) + " s); resample to a constant rate");
   r.sample_rate = 1.0 / dt;
   return r;
