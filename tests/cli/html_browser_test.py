@@ -34,6 +34,10 @@ PAGES = [
     ("crash-tube", ["crash", "tube", "--width", "60 mm", "--wall", "1.5 mm", "--length", "300 mm"]),
     ("crash-design", ["crash", "design", "--mass", "1000 kg", "--speed", "56 km/h", "--wall", "2 mm"]),
     ("crash-tests", ["crash", "tests"]),
+    ("vibration-sdof", ["vibration", "sdof", "--mass", "10 kg", "--stiffness", "40 kN/m", "--damping-ratio", "0.05"]),
+    ("vibration-isolation", ["vibration", "isolation", "--mass", "150 kg", "--speed", "750 rpm"]),
+    ("vibration-absorber", ["vibration", "absorber", "--mass-ratio", "0.1"]),
+    ("engine-balance", ["engine", "balance", "examples/nvh/v8_crossplane.toml"]),
     ("suspension", ["suspension", "examples/vehicles/hatchback.toml", "--ay", "0.6g"]),
     ("steering", ["steering", "tests/cli/data/steering_hatchback.toml"]),
     ("steering-box", ["steering", "mechanism", "tests/cli/data/steering_van.toml"]),
@@ -41,7 +45,8 @@ PAGES = [
 
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
-                "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box"}
+                "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
+                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",

@@ -1,0 +1,91 @@
+#include "chassis/io/engine_file.hpp"
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "chassis/core/error.hpp"
+#include "io/toml_reader.hpp"
+
+namespace chassis::io {
+namespace {
+
+using units::Dimension;
+
+EngineFile Read(const TomlDocument& doc) {
+  EngineFile file;
+  file.source = doc.source();
+  // The [[cylinders]] array is read by hand (the reader has no arrays of tables); the rest through a reader of
+  // the top level without it, so that unknown keys are still reported.
+  toml::table top = doc.root();
+  const toml::node* cylinders = doc.root().get("cylinders");
+  top.erase("cylinders");
+  TableReader root(doc, top, "");
+  nvh::Engine& e = file.engine;
+  e.name = root.OptionalString("name").value_or(doc.source());
+  e.crank.crank_radius = 0.5 * root.Quantity("stroke", Dimension::kLength, "\"86 mm\"");
+  e.crank.rod_length = root.Quantity("rod_length", Dimension::kLength, "\"143 mm\"");
+  e.reciprocating_mass = root.Quantity("reciprocating_mass", Dimension::kMass, "\"0.6 kg\"");
+  e.rotating_mass = root.OptionalQuantity("rotating_mass", Dimension::kMass).value_or(0.0);
+  e.rotating_balance = root.OptionalNumber("rotating_balance").value_or(0.0);
+  file.speed = root.OptionalQuantity("speed", Dimension::kAngularSpeed);
+  file.bore = root.OptionalQuantity("bore", Dimension::kLength);
+  if (root.Has("firing_order")) {
+    for (double v : root.NumberArray("firing_order")) {
+      if (v != std::floor(v) || v < 1 || v > 32)
+        root.Fail("firing_order", "give cylinder numbers 1, 2, ... (whole numbers, at most 32)");
+      e.firing_order.push_back(static_cast<int>(v));
+    }
+  }
+  root.Finish();
+
+  if (!cylinders || !cylinders->is_array_of_tables())
+    throw InputError(doc.source() + ": no [[cylinders]] tables; give one per cylinder, e.g. [[cylinders]] "
+                     "position = \"0 mm\", crank_angle = \"0 deg\", bank_angle = \"0 deg\"");
+  const toml::array& list = *cylinders->as_array();
+  if (list.size() > 32)
+    throw InputError(doc.source() + ": " + std::to_string(list.size()) + " [[cylinders]]; give 1 to 32");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    TableReader c(doc, *list[i].as_table(), "cylinders[" + std::to_string(i) + "]");
+    nvh::Cylinder cyl;
+    cyl.position = c.Quantity("position", Dimension::kLength, "\"0 mm\"");
+    cyl.crank_angle = c.Quantity("crank_angle", Dimension::kAngle, "\"180 deg\"");
+    cyl.bank_angle = c.OptionalQuantity("bank_angle", Dimension::kAngle).value_or(0.0);
+    c.Finish();
+    e.cylinders.push_back(cyl);
+  }
+  try {
+    nvh::CheckEngine(e);
+  } catch (const InputError& err) {
+    // The library's message names the key path; the document adds the file and line when it read that key.
+    const std::string m = err.what();
+    const auto colon = m.find(" = ");
+    const std::string key = colon != std::string::npos ? m.substr(0, colon) : std::string();
+    throw InputError(doc.Locate({key, m}));
+  }
+  return file;
+}
+
+}  // namespace
+
+EngineFile LoadEngineFile(const std::string& path, const std::vector<std::string>& overrides) {
+  std::optional<TomlDocument> doc;
+  try {
+    doc.emplace(TomlDocument::FromFile(path, overrides));
+  } catch (const InputError& e) {
+    // The shared reader speaks of a vehicle file; this one is an engine's.
+    std::string message = e.what();
+    const std::string vehicle = "the vehicle file";
+    if (const auto at = message.find(vehicle); at != std::string::npos)
+      message.replace(at, vehicle.size(), "the engine file");
+    throw InputError(message);
+  }
+  return Read(*doc);
+}
+
+EngineFile ParseEngineFile(std::string_view toml_text, const std::string& source_name,
+                           const std::vector<std::string>& overrides) {
+  return Read(TomlDocument::FromText(toml_text, source_name, overrides));
+}
+
+}  // namespace chassis::io
