@@ -119,6 +119,10 @@ void WriteOutput(const std::string& text, const std::string& path) {
   }
   namespace fs = std::filesystem;
   const fs::path target(path);
+  std::error_code is_dir;
+  if (fs::is_directory(target, is_dir))
+    throw InputError(path + ": is a folder; give the name of the output file, e.g. " +
+                     (target / "report.html").string());
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   const fs::path temp = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
   {

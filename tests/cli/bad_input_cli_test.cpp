@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "cli_runner.hpp"
 
 namespace chassis::cli::testing {
@@ -65,6 +67,23 @@ TEST(CliBadInput, EveryBadValueOrOptionExitsTwoWithOneLine) {
     EXPECT_NE(r.err.find(c.must_name), std::string::npos) << c.args << ": " << r.err;
     EXPECT_EQ(r.err.find("nan"), std::string::npos) << c.args << ": " << r.err;
   }
+}
+
+// A misspelt command is named, with the nearest command, instead of the parser's "A subcommand is required".
+TEST(CliBadInput, MisspeltCommandSuggestsTheNearestOne) {
+  ExpectBadInput("perfomance " + Data("hatchback.toml"), "unknown command 'perfomance' (did you mean 'performance'?)");
+  ExpectBadInput("steerign " + Data("hatchback.toml"), "did you mean 'steering'?");
+  ExpectBadInput("xyzzy", "the commands are ");
+}
+
+// -o onto a folder says so (it said "cannot replace the output file: Success"), and writes nothing there.
+TEST(CliBadInput, OutputOntoAFolderIsRefused) {
+  const std::string dir = Scratch("output_folder");
+  std::filesystem::create_directories(dir);
+  ExpectBadInput("performance " + Data("hatchback.toml") + " -o " + dir, "is a folder");
+  ExpectBadInput("performance " + Data("hatchback.toml") + " --html " + dir, "give the name of the output file");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  std::filesystem::remove(dir);
 }
 
 }  // namespace
