@@ -41,12 +41,15 @@ PAGES = [
     ("suspension", ["suspension", "examples/vehicles/hatchback.toml", "--ay", "0.6g"]),
     ("steering", ["steering", "tests/cli/data/steering_hatchback.toml"]),
     ("steering-box", ["steering", "mechanism", "tests/cli/data/steering_van.toml"]),
+    ("sound-analyse", ["sound", "analyse", "examples/nvh/idle.wav", "--calibration", "examples/nvh/cal94.wav"]),
+    ("sound-room", ["sound", "room", "--volume", "240 m^3", "--surface", "80 m^2:0.1", "--surface", "80 m^2:0.6",
+                    "--surface", "108 m^2:0.05", "--power-level", "90dB"]),
 ]
 
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
                 "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
-                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance"}
+                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance", "sound-analyse", "sound-room"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
