@@ -41,6 +41,11 @@ PAGES = [
     ("suspension", ["suspension", "examples/vehicles/hatchback.toml", "--ay", "0.6g"]),
     ("steering", ["steering", "tests/cli/data/steering_hatchback.toml"]),
     ("steering-box", ["steering", "mechanism", "tests/cli/data/steering_van.toml"]),
+    ("ride", ["ride", "examples/vehicles/hatchback.toml", "--road", "C", "--length", "300 m"]),
+    ("ride-quarter-car", ["ride", "quarter-car", "--sprung-mass", "317.5 kg", "--unsprung-mass", "45.4 kg", "--spring",
+                          "22 kN/m", "--tyre", "192 kN/m", "--damper", "1500 N s/m", "--road", "C", "--length",
+                          "300 m", "--carpet", "--event", "bump:20:0.5:0.08"]),
+    ("ride-road", ["ride", "road", "--class", "C", "--speed", "80 km/h", "--length", "500 m"]),
     ("sound-analyse", ["sound", "analyse", "examples/nvh/idle.wav", "--calibration", "examples/nvh/cal94.wav"]),
     ("sound-room", ["sound", "room", "--volume", "240 m^3", "--surface", "80 m^2:0.1", "--surface", "80 m^2:0.6",
                     "--surface", "108 m^2:0.05", "--power-level", "90dB"]),
@@ -49,7 +54,8 @@ PAGES = [
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
                 "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
-                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance", "sound-analyse", "sound-room"}
+                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance",
+                "ride", "ride-quarter-car", "ride-road", "sound-analyse", "sound-room"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",

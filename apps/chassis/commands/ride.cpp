@@ -1,5 +1,6 @@
-// chassis ride: road roughness, human response to vibration and ride models (book sections 3.12-3.13, appendix).
-// `chassis ride car.toml` runs the full car of a vehicle file; the calculators quarter-car, half-car, road and weighting take none.
+// chassis ride: road roughness, human response to vibration and ride models (book sections 3.12-3.13,
+// appendix). `chassis ride car.toml` runs the full car of a vehicle file; the calculators quarter-car,
+// half-car, road and weighting take none.
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -23,20 +24,24 @@ std::vector<double> FrequencyList(const std::string& option, const std::string& 
   auto flush = [&] {
     const auto b = part.find_first_not_of(' '), e = part.find_last_not_of(' ');
     const std::string item = b == std::string::npos ? "" : part.substr(b, e - b + 1);
-    if (item.empty()) throw InputError(option + " " + text + ": an empty entry; give frequencies like 0.5,1,2");
+    if (item.empty())
+      throw InputError(option + " " + text + ": an empty entry; give frequencies like 0.5,1,2");
     double f = 0.0;
     try {
       f = units::ParseQuantity(item, units::Dimension::kDimensionless);  // a bare number is Hz
     } catch (const InputError&) {
       f = ParseOption(option, item, units::Dimension::kFrequency);
     }
-    if (!(f > 0.0) || f > 1e4) throw InputError(option + " " + item + ": a frequency must be in (0, 10000] Hz");
+    if (!(f > 0.0) || f > 1e4)
+      throw InputError(option + " " + item + ": a frequency must be in (0, 10000] Hz");
     out.push_back(f);
     part.clear();
   };
   for (char ch : text) {
-    if (ch == ',') flush();
-    else part += ch;
+    if (ch == ',')
+      flush();
+    else
+      part += ch;
   }
   flush();
   if (out.size() > 10000) throw InputError(option + ": at most 10000 frequencies");

@@ -1,10 +1,12 @@
 #pragma once
-// chassis ride: shared pieces of the ride calculators (book sections 3.12-3.13). Each sub-command lives in its own
-// ride_*.cpp and is added to the `ride` command by ride.cpp.
+// chassis ride: shared pieces of the ride calculators (book sections 3.12-3.13). Each sub-command lives in
+// its own ride_*.cpp and is added to the `ride` command by ride.cpp.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "chassis/core/display.hpp"
 #include "chassis/core/units.hpp"
 #include "chassis/ride/quarter_car.hpp"
 #include "chassis/ride/quarter_car_simulation.hpp"
@@ -16,6 +18,22 @@ class App;
 }
 
 namespace chassis::cli::ride_cli {
+
+/// Whether the rows behind tables and curves that the JSON object does not carry go into the report's data:
+/// every format but JSON shows them. They are a time history (megabytes of samples that the JSON of earlier
+/// releases left out) or a response that the JSON writes as columns of numbers (`frequency_response`), so
+/// that the JSON keeps its keys and its size.
+inline bool ViewRows(const CommonArgs& a) { return !a.json; }
+
+/// Every how many samples a time history is shown: each one for CSV, about 4000 points on an HTML page.
+inline std::size_t SampleStride(const CommonArgs& a, std::size_t samples) {
+  return a.html.empty() ? 1 : std::max<std::size_t>(1, samples / 4000);
+}
+
+// A vibration dose value (m/s^1.75, ISO 2631-1) goes into the data as a plain number under its key of earlier
+// releases, `vdv_m_s175`, with its unit in the labels that show it: core's units table cannot look up
+// "m/s^1.75" (its normaliser reads the '.' as a product, "m/s^1 75"), so Dimension::kVibrationDose is not
+// usable yet.
 
 /// Parses a quantity that must be > 0, naming the option: "--spring -22 kN/m: must be > 0".
 double Positive(const std::string& option, const std::string& text, units::Dimension d);
@@ -33,15 +51,23 @@ struct QuarterCarStudyArgs {
 };
 void AddStudyOptions(CLI::App* command, QuarterCarStudyArgs& args);
 
-/// Adds the hook and semi-active comparisons and the carpet to a quarter-car report on a road.
-void AddQuarterCarStudies(Report& rep, const QuarterCarStudyArgs& a, const ride::QuarterCarParameters& p,
-                          const ride::RoadSpectrum& road, const ride::RoadProfile& profile,
-                          const ride::SimulationOptions& sim, const ride::QuarterCarSimulation& passive,
+/// Adds the hook and semi-active comparisons and the carpet to a quarter-car report on a road. The passive
+/// car's time-domain statistics are at `time_domain` in the report's data.
+void AddQuarterCarStudies(report::Report& rep, const QuarterCarStudyArgs& a,
+                          const ride::QuarterCarParameters& p, const ride::RoadSpectrum& road,
+                          const ride::RoadProfile& profile, const ride::SimulationOptions& sim,
                           Explanation* explain);
 
-/// Adds a time-domain run over discrete road events (--event KIND:POSITION:LENGTH:HEIGHT[:EXTRA]) to a report.
-void AddQuarterCarEvents(Report& rep, const std::vector<std::string>& events, const ride::QuarterCarParameters& p,
-                         double speed, bool lift_off, Explanation* explain);
+/// Adds a time-domain run over discrete road events (--event KIND:POSITION:LENGTH:HEIGHT[:EXTRA]) to a
+/// report.
+void AddQuarterCarEvents(report::Report& rep, const CommonArgs& args, const std::vector<std::string>& events,
+                         const ride::QuarterCarParameters& p, double speed, bool lift_off,
+                         Explanation* explain);
+
+/// The time histories of a quarter-car run as rows of `stem` in `data` (every `every`-th sample): time, road,
+/// body and wheel displacement, body acceleration, suspension travel and tyre load.
+void AddTimeHistory(report::Object& data, const std::string& stem, const ride::QuarterCarSimulation& t,
+                    std::size_t every);
 
 /// The sub-commands.
 void AddQuarterCar(CLI::App& ride);

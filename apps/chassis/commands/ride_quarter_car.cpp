@@ -1,6 +1,6 @@
-// chassis ride quarter-car: the two-degree-of-freedom quarter car (book section 3.13.1): natural frequencies and
-// mode shapes, damped modes, frequency responses and, on an ISO 8608 road, the r.m.s. responses by spectral
-// integration and by a time-domain run over a generated profile (Wk-weighted acceleration, VDV).
+// chassis ride quarter-car: the two-degree-of-freedom quarter car (book section 3.13.1): natural frequencies
+// and mode shapes, damped modes, frequency responses and, on an ISO 8608 road, the r.m.s. responses by
+// spectral integration and by a time-domain run over a generated profile (Wk-weighted acceleration, VDV).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -8,7 +8,6 @@
 #include <memory>
 #include <optional>
 
-#include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/ride/quarter_car.hpp"
@@ -20,8 +19,8 @@
 namespace chassis::cli::ride_cli {
 namespace {
 
+using report::Object;
 using units::Dimension;
-constexpr double kKmh = 3.6;
 
 struct Args {
   CommonArgs common;
@@ -35,52 +34,108 @@ struct Args {
   std::vector<std::string> events;
 };
 
-nlohmann::json Complex(std::complex<double> z) { return {{"magnitude", std::abs(z)}, {"phase_deg", std::arg(z) * 180 / kPi}}; }
+// A complex mode-shape amplitude as its magnitude and phase.
+void AddComplex(Object& o, const std::string& stem, std::complex<double> z) {
+  o.Child(stem).Number("magnitude", std::abs(z)).Add("phase", std::arg(z), Dimension::kAngle, "deg");
+}
 
-void AddRoadResponse(Report& rep, const Args& a, const ride::QuarterCarParameters& p, const ride::RoadSpectrum& road,
-                     const std::string& road_name, Explanation* explain) {
+// The time-domain run over a generated profile of the road: the check on the spectral figures, and the VDV.
+void AddTimeDomain(report::Report& rep, const ride::RoadProfile& profile, std::uint64_t seed,
+                   const ride::QuarterCarSimulation& t) {
+  auto& td = rep.data.Child("time_domain")
+                 .Add("length", ProfileLength(profile), Dimension::kLength, "m")
+                 .Integer("seed", static_cast<std::int64_t>(seed))
+                 .Add("duration", t.duration, Dimension::kTime, "s")
+                 .Add("body_acceleration_rms", t.body_acceleration_rms, Dimension::kAcceleration, "m/s^2")
+                 .Add("suspension_travel_rms", t.suspension_travel_rms, Dimension::kLength, "mm")
+                 .Add("dynamic_tyre_load_rms", t.dynamic_tyre_load_rms, Dimension::kForce, "N")
+                 .Add("max_compression", t.max_compression, Dimension::kLength, "mm")
+                 .Add("max_extension", t.max_extension, Dimension::kLength, "mm")
+                 .Add("min_tyre_load", t.min_tyre_load, Dimension::kForce, "N")
+                 .Integer("lift_offs", t.lift_offs)
+                 .Add("airborne_time", t.airborne_time, Dimension::kTime, "s")
+                 .Add("road_work", t.road_work, Dimension::kEnergy, "J")
+                 .Add("damper_dissipation", t.damper_dissipation, Dimension::kEnergy, "J")
+                 .Add("energy_change", t.energy_change, Dimension::kEnergy, "J")
+                 .Add("energy_residual", t.energy_residual, Dimension::kEnergy, "J");
+  if (!t.comfort) return;
+  const auto& c = *t.comfort;
+  td.Add("weighted_acceleration_rms", c.weighted_rms, Dimension::kAcceleration, "m/s^2")
+      .Number("vdv", c.vdv)  // m/s^1.75 (ride_cli.hpp)
+      .LegacyKey("vdv_m_s175")
+      .Add("mtvv", c.mtvv, Dimension::kAcceleration, "m/s^2", 3)
+      .Number("crest_factor", c.crest_factor, 3);
+  // The comfort figures of the run at the top too, where the spectral ones are.
+  rep.data
+      .Number("vdv", c.vdv)  // m/s^1.75 (ride_cli.hpp)
+      .LegacyKey("vdv_m_s175")
+      .Add("mtvv", c.mtvv, Dimension::kAcceleration, "m/s^2", 3)
+      .Number("crest_factor", c.crest_factor, 3);
+  rep.AddHeadline("VDV (time domain)", {"vdv", "mtvv", "crest_factor"},
+                  "{0} m/s^1.75 over " + ShownText(c.duration, Dimension::kTime, "s", 3) +
+                      "; MTVV {1}, crest factor {2}");
+}
+
+void AddRoadResponse(report::Report& rep, const Args& a, const ride::QuarterCarParameters& p,
+                     const ride::RoadSpectrum& road, const std::string& road_name, Explanation* explain) {
   const double v = ParseOption("--speed", a.speed, Dimension::kSpeed);
   if (!(v > 0.0))
     throw InputError("--speed " + a.speed + ": a spectral analysis of the ride on a road needs a speed > 0");
   if (!(p.damping > 0.0))
-    throw InputError("--road needs --damper: the undamped quarter car has an infinite response at its natural "
-                     "frequencies; give e.g. --damper \"1500 N s/m\"");
+    throw InputError(
+        "--road needs --damper: the undamped quarter car has an infinite response at its natural "
+        "frequencies; give e.g. --damper \"1500 N s/m\"");
   if (explain) ride::ExplainRoadSpectrum(road, v, *explain);
   ride::SpectralOptions so;
   so.speed = v;
   so.curve_points = a.points;
   const ride::QuarterCarRms s = ride::SpectralRms(p, road, so, explain);
-  auto& j = rep.json;
-  j["road"] = road_name;
-  j["psd_n0_m3"] = road.gd_n0;
-  j["waviness"] = road.waviness;
-  j["speed_kmh"] = v * kKmh;
-  j["road_rms_mm"] = s.road_elevation * 1e3;
-  j["body_acceleration_rms_m_s2"] = s.body_acceleration;
-  j["weighted_acceleration_rms_m_s2"] = s.weighted_acceleration;
-  j["suspension_travel_rms_mm"] = s.suspension_travel * 1e3;
-  j["dynamic_tyre_load_rms_N"] = s.dynamic_tyre_load;
-  j["static_tyre_load_N"] = s.static_tyre_load;
-  j["tyre_load_ratio"] = s.tyre_load_ratio;
-  j["lift_off_probability"] = s.lift_off_probability;
-  j["comfort"] = ride::ComfortReactions(s.weighted_acceleration);
-  rep.summary.emplace_back("Road", road_name + " at " + Cell(v * kKmh) + " km/h (r.m.s. " +
-                                       Cell(s.road_elevation * 1e3, 3) + " mm in 0.011-2.83 cycles/m)");
-  AddSummary(rep, "Body acceleration r.m.s.", s.body_acceleration, "m/s^2");
-  AddSummary(rep, "Weighted (Wk) r.m.s. a_w", s.weighted_acceleration, "m/s^2");
-  rep.summary.back().second += " (" + text::Join(ride::ComfortReactions(s.weighted_acceleration), " / ") + ")";
-  AddSummary(rep, "Suspension travel r.m.s.", s.suspension_travel * 1e3, "mm");
-  AddSummary(rep, "Dynamic tyre load r.m.s.", s.dynamic_tyre_load, "N");
-  rep.summary.back().second += " (" + Cell(100 * s.tyre_load_ratio, 3) + " % of the static load)";
-
-  Curve psd{"psd", "Response spectra on the road at the speed",
-            {"frequency_Hz", "road_m2_per_Hz", "body_acceleration_m2_s4_per_Hz", "weighted_acceleration_m2_s4_per_Hz",
-             "suspension_travel_m2_per_Hz", "tyre_load_N2_per_Hz"},
-            {}, 0, {2, 3}, "PSD"};
-  for (const auto& q : s.psd)
-    psd.rows.push_back({q.frequency, q.road, q.body_acceleration, q.weighted_acceleration, q.suspension_travel,
-                        q.tyre_load});
-  rep.curves.push_back(std::move(psd));
+  const auto comfort = ride::ComfortReactions(s.weighted_acceleration);
+  auto& j = rep.data;
+  j.Text("road", road_name)
+      .Add("psd_n0", road.gd_n0, Dimension::kRoadPsd, "m^3")
+      .Number("waviness", road.waviness)
+      .Add("speed", v, Dimension::kSpeed, "km/h")
+      .Add("road_rms", s.road_elevation, Dimension::kLength, "mm", 3)
+      .Add("body_acceleration_rms", s.body_acceleration, Dimension::kAcceleration, "m/s^2")
+      .Add("weighted_acceleration_rms", s.weighted_acceleration, Dimension::kAcceleration, "m/s^2")
+      .Add("suspension_travel_rms", s.suspension_travel, Dimension::kLength, "mm")
+      .Add("dynamic_tyre_load_rms", s.dynamic_tyre_load, Dimension::kForce, "N")
+      .Add("static_tyre_load", s.static_tyre_load, Dimension::kForce, "N")
+      .Number("tyre_load_ratio", s.tyre_load_ratio, 3)
+      .Number("lift_off_probability", s.lift_off_probability)
+      .Texts("comfort", comfort);
+  rep.AddHeadline("Road", {"speed", "road_rms"},
+                  road_name + " at {0} (r.m.s. {1} in " + text::FormatNumber(ride::kIsoBandLow, 3) + "-" +
+                      ShownText(ride::kIsoBandHigh, Dimension::kSpatialFrequency, "cycles/m", 3) + ")")
+      .AddHeadline("Body acceleration r.m.s.", {"body_acceleration_rms"})
+      .AddHeadline("Weighted (Wk) r.m.s. a_w", {"weighted_acceleration_rms"},
+                   "(" + text::Join(comfort, " / ") + ")")
+      .AddHeadline("Suspension travel r.m.s.", {"suspension_travel_rms"})
+      .AddHeadline("Dynamic tyre load r.m.s.", {"dynamic_tyre_load_rms", {"tyre_load_ratio", "%"}},
+                   "{0} ({1} of the static load)");
+  if (ViewRows(a.common)) {
+    auto& psd = j.Rows("psd_curve");
+    for (const auto& q : s.psd)
+      psd.Row()
+          .Add("frequency", q.frequency, Dimension::kFrequency, "Hz")
+          .Add("road", q.road, Dimension::kDisplacementPsd, "m^2/Hz")
+          .Add("body_acceleration", q.body_acceleration, Dimension::kAccelerationPsd, "m^2/s^4/Hz")
+          .LegacyKey("body_acceleration_m2_s4_per_Hz")
+          .Add("weighted_acceleration", q.weighted_acceleration, Dimension::kAccelerationPsd, "m^2/s^4/Hz")
+          .LegacyKey("weighted_acceleration_m2_s4_per_Hz")
+          .Add("suspension_travel", q.suspension_travel, Dimension::kDisplacementPsd, "m^2/Hz")
+          .Number("tyre_load", q.tyre_load)  // N^2/Hz: core's units table has no force spectral density
+          .LegacyKey("tyre_load_N2_per_Hz");
+    rep.curves.push_back({"psd",
+                          "Response spectra on the road at the speed",
+                          "psd_curve",
+                          "frequency",
+                          {"body_acceleration", "weighted_acceleration"},
+                          "PSD",
+                          {},
+                          {}});
+  }
 
   // Time domain over a generated profile of the same road: the check on the spectral figures, and the VDV.
   ride::SynthesisOptions syn;
@@ -92,59 +147,91 @@ void AddRoadResponse(Report& rep, const Args& a, const ride::QuarterCarParameter
   sim.speed = v;
   sim.lift_off = !a.no_lift_off;
   sim.settle_time = std::min(2.0, 0.25 * ProfileLength(profile) / v);
-  const ride::QuarterCarSimulation t = ride::SimulateQuarterCar(p, profile, sim, explain);
-  nlohmann::json jt = {{"length_m", ProfileLength(profile)},
-                       {"seed", a.seed},
-                       {"duration_s", t.duration},
-                       {"body_acceleration_rms_m_s2", t.body_acceleration_rms},
-                       {"suspension_travel_rms_mm", t.suspension_travel_rms * 1e3},
-                       {"dynamic_tyre_load_rms_N", t.dynamic_tyre_load_rms},
-                       {"max_compression_mm", t.max_compression * 1e3},
-                       {"max_extension_mm", t.max_extension * 1e3},
-                       {"min_tyre_load_N", t.min_tyre_load},
-                       {"lift_offs", t.lift_offs},
-                       {"airborne_time_s", t.airborne_time},
-                       {"road_work_J", t.road_work},
-                       {"damper_dissipation_J", t.damper_dissipation},
-                       {"energy_change_J", t.energy_change},
-                       {"energy_residual_J", t.energy_residual}};
-  if (t.comfort) {
-    const auto& c = *t.comfort;
-    jt["weighted_acceleration_rms_m_s2"] = c.weighted_rms;
-    jt["vdv_m_s175"] = c.vdv;
-    jt["mtvv_m_s2"] = c.mtvv;
-    jt["crest_factor"] = c.crest_factor;
-    j["vdv_m_s175"] = c.vdv;
-    j["mtvv_m_s2"] = c.mtvv;
-    j["crest_factor"] = c.crest_factor;
-    AddSummary(rep, "VDV (time domain)", c.vdv, "m/s^1.75");
-    rep.summary.back().second += " over " + Cell(c.duration, 3) + " s; MTVV " + Cell(c.mtvv, 3) + " m/s^2, crest factor " +
-                                 Cell(c.crest_factor, 3);
-  }
-  j["time_domain"] = jt;
-  TextTable check{"Spectral integration against the time domain (" + Cell(ProfileLength(profile) / 1000, 3) +
-                      " km generated profile, seed " + std::to_string(a.seed) + ")",
-                  {"response", "spectral", "time domain"}, {}};
-  check.rows.push_back({"body acceleration m/s^2", Cell(s.body_acceleration), Cell(t.body_acceleration_rms)});
-  if (t.comfort) check.rows.push_back({"weighted a_w m/s^2", Cell(s.weighted_acceleration), Cell(t.comfort->weighted_rms)});
-  check.rows.push_back({"suspension travel mm", Cell(s.suspension_travel * 1e3), Cell(t.suspension_travel_rms * 1e3)});
-  check.rows.push_back({"dynamic tyre load N", Cell(s.dynamic_tyre_load), Cell(t.dynamic_tyre_load_rms)});
+  ride::SimulationOptions passive = sim;
+  passive.record = ViewRows(a.common);
+  const ride::QuarterCarSimulation t = ride::SimulateQuarterCar(p, profile, passive, explain);
+  AddTimeDomain(rep, profile, a.seed, t);
+  report::Table check{"Spectral integration against the time domain (" +
+                          ShownText(ProfileLength(profile), Dimension::kLength, "km", 3) +
+                          " generated profile, seed " + std::to_string(a.seed) + "): spectral, time domain",
+                      "",
+                      {}};
+  for (const auto& [label, field] :
+       {std::pair<std::string, std::string>{"body acceleration", "body_acceleration_rms"},
+        {"weighted a_w", "weighted_acceleration_rms"},
+        {"suspension travel", "suspension_travel_rms"},
+        {"dynamic tyre load", "dynamic_tyre_load_rms"}})
+    check.entries.push_back({label, {field, "time_domain." + field}, ""});
   rep.tables.push_back(std::move(check));
   if (t.lift_offs > 0)
     rep.warnings.push_back("the wheel left the road " + std::to_string(t.lift_offs) + " times (" +
-                           Cell(t.airborne_time, 3) + " s airborne): the linear spectral figures overstate the "
-                           "tyre load's lower swings");
-  AddQuarterCarStudies(rep, a.study, p, road, profile, sim, t, explain);
-  Curve trace{"time", "Time-domain run over the generated profile",
-              {"time_s", "road_mm", "body_mm", "wheel_mm", "body_acceleration_m_s2", "suspension_travel_mm",
-               "tyre_load_N"},
-              {}, 0, {4}, "body acceleration (m/s^2)"};
-  // Every sample for CSV; the HTML plot gets at most about 4000 points.
-  const std::size_t every = a.common.html.empty() ? 1 : std::max<std::size_t>(1, t.time.size() / 4000);
-  for (std::size_t i = 0; i < t.time.size(); i += every)
-    trace.rows.push_back({t.time[i], t.road[i] * 1e3, t.body_displacement[i] * 1e3, t.wheel_displacement[i] * 1e3,
-                          t.body_acceleration[i], t.suspension_travel[i] * 1e3, t.tyre_load[i]});
-  rep.curves.push_back(std::move(trace));
+                           ShownText(t.airborne_time, Dimension::kTime, "s", 3) +
+                           " airborne): the linear spectral "
+                           "figures overstate the tyre load's lower swings");
+  AddQuarterCarStudies(rep, a.study, p, road, profile, sim, explain);
+  if (ViewRows(a.common)) {
+    AddTimeHistory(j, "time_history", t, SampleStride(a.common, t.time.size()));
+    rep.curves.push_back({"time",
+                          "Time-domain run over the generated profile",
+                          "time_history",
+                          "time",
+                          {"body_acceleration"},
+                          "body acceleration (m/s^2)",
+                          {},
+                          {}});
+  }
+}
+
+// Frequency responses per unit road displacement, kept where they are finite (an undamped car's are not at
+// its natural frequencies).
+void AddFrequencyResponse(report::Report& rep, const Args& a, const ride::QuarterCarParameters& p, double f1,
+                          double f2) {
+  std::vector<ride::QuarterCarFrf> frf;
+  for (const auto& r : ride::FrequencyResponse(p, f1, f2, a.points)) {
+    bool ok = true;
+    for (double v : {r.frequency, std::abs(r.body_displacement), std::abs(r.wheel_displacement),
+                     std::abs(r.body_acceleration), std::abs(r.suspension_travel), std::abs(r.tyre_load)})
+      ok = ok && std::isfinite(v);
+    if (ok) frf.push_back(r);
+  }
+  std::vector<double> f, body, wheel, acceleration, travel, load, phase;
+  for (const auto& r : frf) {
+    f.push_back(r.frequency);
+    body.push_back(std::abs(r.body_displacement));
+    wheel.push_back(std::abs(r.wheel_displacement));
+    acceleration.push_back(std::abs(r.body_acceleration));
+    travel.push_back(std::abs(r.suspension_travel));
+    load.push_back(std::abs(r.tyre_load));
+    phase.push_back(std::arg(r.body_displacement));
+  }
+  rep.data.Child("frequency_response")
+      .List("frequency", f, Dimension::kFrequency, "Hz")
+      .List("body_displacement", body, Dimension::kDimensionless, "")
+      .List("wheel_displacement", wheel, Dimension::kDimensionless, "")
+      .List("body_acceleration", acceleration, Dimension::kAccelerationPerLength, "m/s^2/m")
+      .LegacyKey("body_acceleration_m_s2_per_m")
+      .List("suspension_travel", travel, Dimension::kDimensionless, "")
+      .List("tyre_load", load, Dimension::kStiffness, "N/m")
+      .List("body_displacement_phase", phase, Dimension::kAngle, "deg");
+  if (!ViewRows(a.common)) return;
+  auto& rows = rep.data.Rows("frf_curve");
+  for (std::size_t i = 0; i < f.size(); ++i)
+    rows.Row()
+        .Add("frequency", f[i], Dimension::kFrequency, "Hz")
+        .Number("body_displacement", body[i])
+        .Number("wheel_displacement", wheel[i])
+        .Add("body_acceleration", acceleration[i], Dimension::kAccelerationPerLength, "m/s^2/m")
+        .LegacyKey("body_acceleration_m_s2_per_m")
+        .Number("suspension_travel", travel[i])
+        .Add("tyre_load", load[i], Dimension::kStiffness, "N/m");
+  rep.curves.push_back({"frf",
+                        "Frequency responses per unit road displacement",
+                        "frf_curve",
+                        "frequency",
+                        {"body_displacement", "wheel_displacement", "suspension_travel"},
+                        "gain",
+                        {},
+                        {}});
 }
 
 void Run(const Args& a) {
@@ -168,108 +255,98 @@ void Run(const Args& a) {
   if (a.points < 2 || a.points > 100000)
     throw InputError("--points " + std::to_string(a.points) + " is outside [2, 100000]");
 
-  Report rep;
-  rep.title = "Quarter car: M_s " + Cell(p.sprung_mass) + " kg, M_u " + Cell(p.unsprung_mass) + " kg, K_s " +
-              Cell(p.spring_stiffness / 1e3) + " kN/m, K_t " + Cell(p.tyre_stiffness / 1e3) + " kN/m, C_s " +
-              Cell(p.damping) + " N s/m";
-  Explanation* explain = a.common.explain ? &rep.explanation : nullptr;
+  report::Report rep;
+  rep.title = "Quarter car: M_s " + ShownText(p.sprung_mass, Dimension::kMass, "kg", 4) + ", M_u " +
+              ShownText(p.unsprung_mass, Dimension::kMass, "kg", 4) + ", K_s " +
+              ShownText(p.spring_stiffness, Dimension::kStiffness, "kN/m", 4) + ", K_t " +
+              ShownText(p.tyre_stiffness, Dimension::kStiffness, "kN/m", 4) + ", C_s " +
+              ShownText(p.damping, Dimension::kDamping, "N s/m", 4);
+  Explanation* explain = WantsExplanation(a.common) ? &rep.explanation : nullptr;
   const ride::QuarterCarModes m = ride::UndampedModes(p, explain);
-  auto& j = rep.json;
-  j["sprung_mass_kg"] = p.sprung_mass;
-  j["unsprung_mass_kg"] = p.unsprung_mass;
-  j["spring_stiffness_N_m"] = p.spring_stiffness;
-  j["tyre_stiffness_N_m"] = p.tyre_stiffness;
-  j["damping_N_s_m"] = p.damping;
-  j["natural_frequencies_Hz"] = {m.body.frequency, m.wheel_hop.frequency};
-  j["mode_shapes"] = nlohmann::json::array();
-  TextTable modes{"Undamped modes (book Eqs. 3.82-3.84)", {"mode", "f Hz", "Z_s", "Z_u", "Z_u/Z_s"}, {}};
+  auto& j = rep.data;
+  j.Add("sprung_mass", p.sprung_mass, Dimension::kMass, "kg")
+      .Add("unsprung_mass", p.unsprung_mass, Dimension::kMass, "kg")
+      .Add("spring_stiffness", p.spring_stiffness, Dimension::kStiffness, "N/m")
+      .LegacyKey("spring_stiffness_N_m")
+      .Add("tyre_stiffness", p.tyre_stiffness, Dimension::kStiffness, "N/m")
+      .LegacyKey("tyre_stiffness_N_m")
+      .Add("damping", p.damping, Dimension::kDamping, "N s/m")
+      .LegacyKey("damping_N_s_m")
+      .List("natural_frequencies", {m.body.frequency, m.wheel_hop.frequency}, Dimension::kFrequency, "Hz");
+  auto& shapes = j.Rows("mode_shapes");
   for (const auto& [name, mode] : {std::pair<std::string, ride::UndampedMode>{"body bounce", m.body},
-                                   std::pair<std::string, ride::UndampedMode>{"wheel hop", m.wheel_hop}}) {
-    j["mode_shapes"].push_back({{"mode", name}, {"frequency_Hz", mode.frequency}, {"sprung", mode.shape[0]},
-                                {"unsprung", mode.shape[1]}, {"amplitude_ratio", mode.amplitude_ratio}});
-    modes.rows.push_back({name, Cell(mode.frequency), Cell(mode.shape[0]), Cell(mode.shape[1]),
-                          Cell(mode.amplitude_ratio)});
-  }
-  rep.tables.push_back(std::move(modes));
-  AddSummary(rep, "Body natural frequency", m.body.frequency, "Hz");
-  AddSummary(rep, "Wheel-hop frequency", m.wheel_hop.frequency, "Hz");
-  j["uncoupled_body_frequency_Hz"] = m.uncoupled_body;
-  j["uncoupled_wheel_hop_frequency_Hz"] = m.uncoupled_wheel_hop;
+                                   std::pair<std::string, ride::UndampedMode>{"wheel hop", m.wheel_hop}})
+    shapes.Row()
+        .Text("mode", name)
+        .Add("frequency", mode.frequency, Dimension::kFrequency, "Hz")
+        .Number("sprung", mode.shape[0])
+        .Number("unsprung", mode.shape[1])
+        .Number("amplitude_ratio", mode.amplitude_ratio);
+  rep.tables.push_back({"Undamped modes (book Eqs. 3.82-3.84)",
+                        "mode_shapes",
+                        {{"mode", "mode"},
+                         {"frequency", "f Hz"},
+                         {"sprung", "Z_s"},
+                         {"unsprung", "Z_u"},
+                         {"amplitude_ratio", "Z_u/Z_s"}}});
+  j.Add("uncoupled_body_frequency", m.uncoupled_body, Dimension::kFrequency, "Hz")
+      .Add("uncoupled_wheel_hop_frequency", m.uncoupled_wheel_hop, Dimension::kFrequency, "Hz");
+  rep.AddHeadline("Natural frequencies", {"natural_frequencies"}, "(body bounce, wheel hop)");
   if (!a.cobble_pitch.empty()) {
     // Cobbles of pitch p excite f = v / p: wheel hop at v = f_hop p.
     const double pitch = Positive("--cobble-pitch", a.cobble_pitch, Dimension::kLength);
     const double speed = m.wheel_hop.frequency * pitch;
-    j["cobble_pitch_m"] = pitch;
-    j["wheel_hop_speed_kmh"] = speed * kKmh;
-    j["body_resonance_speed_kmh"] = m.body.frequency * pitch * kKmh;
-    AddSummary(rep, "Wheel-hop speed on cobbles", speed * kKmh, "km/h");
-    rep.summary.back().second += " (pitch " + Cell(pitch * 1e3) + " mm: f = v / p)";
+    j.Add("cobble_pitch", pitch, Dimension::kLength, "m")
+        .Add("wheel_hop_speed", speed, Dimension::kSpeed, "km/h")
+        .Add("body_resonance_speed", m.body.frequency * pitch, Dimension::kSpeed, "km/h");
+    rep.AddHeadline("Wheel-hop speed on cobbles", {"wheel_hop_speed", {"cobble_pitch", "mm"}},
+                    "{0} (pitch {1}: f = v / p)");
     if (explain) {
       explain->Section("Wheel hop on cobbles");
-      explain->Add({"Speed at which the cobble pitch excites wheel hop", "f = v / p", "v = f_hop p",
-                    {{"f_hop", m.wheel_hop.frequency, "Hz"}, {"p", pitch * 1e3, "mm"}}, {"v", speed * kKmh, "km/h"},
+      explain->Add({"Speed at which the cobble pitch excites wheel hop",
+                    "f = v / p",
+                    "v = f_hop p",
+                    {{"f_hop", m.wheel_hop.frequency, "Hz"}, Shown("p", pitch, Dimension::kLength, "mm")},
+                    Shown("v", speed, Dimension::kSpeed, "km/h"),
                     ""});
     }
   }
 
   if (p.damping > 0.0 || p.tyre_damping > 0.0) {
-    const auto damped = ride::DampedModes(p, explain);
-    j["damped_modes"] = nlohmann::json::array();
-    TextTable dt{"Damped modes (eigenvalues of the state matrix)", {"mode", "f_n Hz", "f_d Hz", "zeta"}, {}};
-    for (std::size_t i = 0; i < damped.size(); ++i) {
-      const auto& d = damped[i];
-      j["damped_modes"].push_back({{"natural_frequency_Hz", d.natural_frequency},
-                                   {"damped_frequency_Hz", d.damped_frequency},
-                                   {"damping_ratio", d.damping_ratio},
-                                   {"eigenvalue_real", d.eigenvalue.real()},
-                                   {"eigenvalue_imag", d.eigenvalue.imag()},
-                                   {"oscillatory", d.oscillatory},
-                                   {"sprung", Complex(d.shape[0])},
-                                   {"unsprung", Complex(d.shape[1])}});
-      dt.rows.push_back({std::to_string(i + 1), Cell(d.natural_frequency), Cell(d.damped_frequency),
-                         Cell(d.damping_ratio, 3)});
+    auto& damped = j.Rows("damped_modes");
+    for (const auto& d : ride::DampedModes(p, explain)) {
+      auto& row = damped.Row()
+                      .Add("natural_frequency", d.natural_frequency, Dimension::kFrequency, "Hz")
+                      .Add("damped_frequency", d.damped_frequency, Dimension::kFrequency, "Hz")
+                      .Number("damping_ratio", d.damping_ratio, 3)
+                      .Add("eigenvalue_real", d.eigenvalue.real(), Dimension::kInverseTime, "1/s")
+                      .LegacyKey("eigenvalue_real")
+                      .Add("eigenvalue_imag", d.eigenvalue.imag(), Dimension::kInverseTime, "1/s")
+                      .LegacyKey("eigenvalue_imag")
+                      .Flag("oscillatory", d.oscillatory);
+      AddComplex(row, "sprung", d.shape[0]);
+      AddComplex(row, "unsprung", d.shape[1]);
     }
-    rep.tables.push_back(std::move(dt));
+    rep.tables.push_back({"Damped modes (eigenvalues of the state matrix)",
+                          "damped_modes",
+                          {{"natural_frequency", "f_n Hz"},
+                           {"damped_frequency", "f_d Hz"},
+                           {"damping_ratio", "zeta"},
+                           {"oscillatory", "oscillatory"}}});
   }
 
-  // Frequency responses per unit road displacement.
-  const auto frf = ride::FrequencyResponse(p, f1, f2, a.points);
-  Curve curve{"frf", "Frequency responses per unit road displacement",
-              {"frequency_Hz", "body_displacement", "wheel_displacement", "body_acceleration_m_s2_per_m",
-               "suspension_travel", "tyre_load_N_per_m"},
-              {}, 0, {1, 2, 4}, "gain"};
-  nlohmann::json jf = {{"frequency_Hz", nlohmann::json::array()}, {"body_displacement", nlohmann::json::array()},
-                       {"wheel_displacement", nlohmann::json::array()},
-                       {"body_acceleration_m_s2_per_m", nlohmann::json::array()},
-                       {"suspension_travel", nlohmann::json::array()}, {"tyre_load_N_per_m", nlohmann::json::array()},
-                       {"body_displacement_phase_deg", nlohmann::json::array()}};
-  const bool finite = p.damping > 0.0 || p.tyre_damping > 0.0;
-  for (const auto& r : frf) {
-    std::vector<double> row{r.frequency, std::abs(r.body_displacement), std::abs(r.wheel_displacement),
-                            std::abs(r.body_acceleration), std::abs(r.suspension_travel), std::abs(r.tyre_load)};
-    bool ok = true;
-    for (double v : row) ok = ok && std::isfinite(v);
-    if (!ok) continue;  // exactly at an undamped resonance
-    jf["frequency_Hz"].push_back(row[0]);
-    jf["body_displacement"].push_back(row[1]);
-    jf["wheel_displacement"].push_back(row[2]);
-    jf["body_acceleration_m_s2_per_m"].push_back(row[3]);
-    jf["suspension_travel"].push_back(row[4]);
-    jf["tyre_load_N_per_m"].push_back(row[5]);
-    jf["body_displacement_phase_deg"].push_back(std::arg(r.body_displacement) * 180 / kPi);
-    curve.rows.push_back(std::move(row));
-  }
-  j["frequency_response"] = jf;
-  rep.curves.push_back(std::move(curve));
-  if (!finite) rep.warnings.push_back("no damping: the frequency responses are infinite at the natural frequencies");
+  AddFrequencyResponse(rep, a, p, f1, f2);
+  if (!(p.damping > 0.0 || p.tyre_damping > 0.0))
+    rep.warnings.push_back("no damping: the frequency responses are infinite at the natural frequencies");
 
   if (!a.events.empty()) {
     const double v = ParseOption("--speed", a.speed, Dimension::kSpeed);
     if (!(v > 0.0)) throw InputError("--speed " + a.speed + ": a run over road events needs a speed > 0");
-    AddQuarterCarEvents(rep, a.events, p, v, !a.no_lift_off, explain);
+    AddQuarterCarEvents(rep, a.common, a.events, p, v, !a.no_lift_off, explain);
   }
   if (a.road.empty() && a.kappa.empty() && a.study.any())
-    throw InputError("--skyhook, --groundhook, --semi-active and --carpet compare rides on a road: add --road");
+    throw InputError(
+        "--skyhook, --groundhook, --semi-active and --carpet compare rides on a road: add --road");
   if (!a.road.empty() || !a.kappa.empty()) {
     if (!a.road.empty() && !a.kappa.empty()) throw InputError("give --road or --kappa, not both");
     std::string name;
@@ -281,7 +358,7 @@ void Run(const Args& a) {
     } else {
       const double kappa = ParseOption("--kappa", a.kappa, Dimension::kDimensionless);
       road = ride::BookRoadSpectrum(kappa);
-      name = "S(n) = " + Cell(kappa) + " n^-2.5 (book Eq. 3.72)";
+      name = "S(n) = " + text::FormatNumber(kappa) + " n^-2.5 (book Eq. 3.72)";
     }
     AddRoadResponse(rep, a, p, road, name, explain);
   }
@@ -291,29 +368,35 @@ void Run(const Args& a) {
 }  // namespace
 
 void AddQuarterCar(CLI::App& ride) {
-  auto* c = ride.add_subcommand("quarter-car",
-                                "Quarter car (book 3.13.1): natural frequencies, mode shapes, damped modes, frequency "
-                                "responses; with --road the r.m.s. ride on an ISO 8608 road");
+  auto* c = ride.add_subcommand(
+      "quarter-car",
+      "Quarter car (book 3.13.1): natural frequencies, mode shapes, damped modes, frequency "
+      "responses; with --road the r.m.s. ride on an ISO 8608 road");
   auto a = std::make_shared<Args>();
   AddOutputOptions(c, a->common);
   c->add_option("--sprung-mass", a->sprung_mass, "Sprung mass M_s, e.g. \"317.5 kg\"")->required();
   c->add_option("--unsprung-mass", a->unsprung_mass, "Unsprung mass M_u, e.g. \"45.4 kg\"")->required();
-  c->add_option("--spring", a->spring, "Suspension spring rate at the wheel K_s, e.g. \"22 kN/m\"")->required();
+  c->add_option("--spring", a->spring, "Suspension spring rate at the wheel K_s, e.g. \"22 kN/m\"")
+      ->required();
   c->add_option("--tyre", a->tyre, "Tyre vertical stiffness K_t, e.g. \"192 kN/m\"")->required();
   c->add_option("--damper", a->damper, "Damper rate at the wheel C_s, e.g. \"1500 N s/m\" (default: none)");
   c->add_option("--tyre-damping", a->tyre_damping, "Tyre damping C_t (default: none)");
   c->add_option("--road", a->road, "ISO 8608 road class A-H for the r.m.s. responses");
-  c->add_option("--kappa", a->kappa, "Or the book's road S(n) = kappa n^-2.5 (Eq. 3.72), kappa in m^3 (cycles/m)^2.5");
+  c->add_option("--kappa", a->kappa,
+                "Or the book's road S(n) = kappa n^-2.5 (Eq. 3.72), kappa in m^3 (cycles/m)^2.5");
   c->add_option("--speed", a->speed, "Speed on the road")->capture_default_str();
-  c->add_option("--length", a->length, "Length of the generated road for the time-domain run")->capture_default_str();
+  c->add_option("--length", a->length, "Length of the generated road for the time-domain run")
+      ->capture_default_str();
   c->add_option("--spacing", a->spacing, "Sample spacing of the generated road")->capture_default_str();
   c->add_option("--seed", a->seed, "Seed of the generated road")->capture_default_str();
-  c->add_flag("--no-lift-off", a->no_lift_off, "Time domain: a linear tyre that may pull (no wheel lift-off)");
+  c->add_flag("--no-lift-off", a->no_lift_off,
+              "Time domain: a linear tyre that may pull (no wheel lift-off)");
   c->add_option("--cobble-pitch", a->cobble_pitch, "Cobble pitch for the wheel-hop speed, e.g. \"150 mm\"");
   AddStudyOptions(c, a->study);
-  c->add_option("--event", a->events,
-                "A road event on a flat road, KIND:POSITION:LENGTH:HEIGHT[:EXTRA] in m, e.g. bump:20:0.5:0.08, "
-                "pothole:20:0.6:0.05, kerb:20:0:0.1, cobbles:10:30:0.02:0.15 (repeatable)")
+  c->add_option(
+       "--event", a->events,
+       "A road event on a flat road, KIND:POSITION:LENGTH:HEIGHT[:EXTRA] in m, e.g. bump:20:0.5:0.08, "
+       "pothole:20:0.6:0.05, kerb:20:0:0.1, cobbles:10:30:0.02:0.15 (repeatable)")
       ->allow_extra_args(false);
   c->add_option("--f-min", a->f_min, "Lowest frequency of the responses")->capture_default_str();
   c->add_option("--f-max", a->f_max, "Highest frequency of the responses")->capture_default_str();

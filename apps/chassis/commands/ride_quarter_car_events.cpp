@@ -1,5 +1,5 @@
-// chassis ride quarter-car --event KIND:POSITION:LENGTH:HEIGHT[:EXTRA]: the quarter car in the time domain over
-// discrete road events (book section 3.12.1): a bump, a pothole, a kerb or cobbles, on a flat road.
+// chassis ride quarter-car --event KIND:POSITION:LENGTH:HEIGHT[:EXTRA]: the quarter car in the time domain
+// over discrete road events (book section 3.12.1): a bump, a pothole, a kerb or cobbles, on a flat road.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -33,7 +33,8 @@ ride::RoadEvent ParseEvent(const std::string& text) {
     }
   }
   if (parts.size() < 4 || parts.size() > 5)
-    throw InputError("--event " + text + ": give KIND:POSITION:LENGTH:HEIGHT[:EXTRA], e.g. bump:20:0.5:0.08 (metres; "
+    throw InputError("--event " + text +
+                     ": give KIND:POSITION:LENGTH:HEIGHT[:EXTRA], e.g. bump:20:0.5:0.08 (metres; "
                      "EXTRA is the cobble pitch or the pothole/kerb ramp; a kerb's LENGTH is its ramp)");
   ride::RoadEvent e;
   e.kind = ride::ParseRoadEventKind(parts[0]);
@@ -60,8 +61,23 @@ ride::RoadEvent ParseEvent(const std::string& text) {
 
 }  // namespace
 
-void AddQuarterCarEvents(Report& rep, const std::vector<std::string>& events, const ride::QuarterCarParameters& p,
-                         double speed, bool lift_off, Explanation* explain) {
+void AddTimeHistory(report::Object& data, const std::string& stem, const ride::QuarterCarSimulation& t,
+                    std::size_t every) {
+  auto& rows = data.Rows(stem);
+  for (std::size_t i = 0; i < t.time.size(); i += every)
+    rows.Row()
+        .Add("time", t.time[i], Dimension::kTime, "s")
+        .Add("road", t.road[i], Dimension::kLength, "mm")
+        .Add("body", t.body_displacement[i], Dimension::kLength, "mm")
+        .Add("wheel", t.wheel_displacement[i], Dimension::kLength, "mm")
+        .Add("body_acceleration", t.body_acceleration[i], Dimension::kAcceleration, "m/s^2")
+        .Add("suspension_travel", t.suspension_travel[i], Dimension::kLength, "mm")
+        .Add("tyre_load", t.tyre_load[i], Dimension::kForce, "N");
+}
+
+void AddQuarterCarEvents(report::Report& rep, const CommonArgs& args, const std::vector<std::string>& events,
+                         const ride::QuarterCarParameters& p, double speed, bool lift_off,
+                         Explanation* explain) {
   std::vector<ride::RoadEvent> list;
   double end = 0.0;
   for (const auto& text : events) {
@@ -83,32 +99,38 @@ void AddQuarterCarEvents(Report& rep, const std::vector<std::string>& events, co
     peak_acc = std::max(peak_acc, std::abs(t.body_acceleration[i]));
     peak_load = std::max(peak_load, t.tyre_load[i]);
   }
-  nlohmann::json je = {{"events", events},
-                       {"speed_kmh", speed * 3.6},
-                       {"peak_body_acceleration_m_s2", peak_acc},
-                       {"max_compression_mm", t.max_compression * 1e3},
-                       {"max_extension_mm", t.max_extension * 1e3},
-                       {"max_tyre_load_N", peak_load},
-                       {"min_tyre_load_N", t.min_tyre_load},
-                       {"lift_offs", t.lift_offs},
-                       {"airborne_time_s", t.airborne_time},
-                       {"energy_residual_J", t.energy_residual}};
-  rep.json["road_events"] = je;
-  TextTable table{"Over the road events at " + Cell(speed * 3.6) + " km/h (time domain)", {"response", "value"}, {}};
-  table.rows.push_back({"peak body acceleration m/s^2", Cell(peak_acc)});
-  table.rows.push_back({"largest compression / extension mm",
-                        Cell(t.max_compression * 1e3) + " / " + Cell(t.max_extension * 1e3)});
-  table.rows.push_back({"tyre load min / max N", Cell(t.min_tyre_load) + " / " + Cell(peak_load)});
-  table.rows.push_back({"wheel lift-offs (time airborne s)", std::to_string(t.lift_offs) + " (" + Cell(t.airborne_time, 3) + ")"});
+  rep.data.Child("road_events")
+      .Texts("events", events)
+      .Add("speed", speed, Dimension::kSpeed, "km/h")
+      .Add("peak_body_acceleration", peak_acc, Dimension::kAcceleration, "m/s^2")
+      .Add("max_compression", t.max_compression, Dimension::kLength, "mm")
+      .Add("max_extension", t.max_extension, Dimension::kLength, "mm")
+      .Add("max_tyre_load", peak_load, Dimension::kForce, "N")
+      .Add("min_tyre_load", t.min_tyre_load, Dimension::kForce, "N")
+      .Integer("lift_offs", t.lift_offs)
+      .Add("airborne_time", t.airborne_time, Dimension::kTime, "s", 3)
+      .Add("energy_residual", t.energy_residual, Dimension::kEnergy, "J");
+  report::Table table{
+      "Over the road events at " + ShownText(speed, Dimension::kSpeed, "km/h", 4) + " (time domain)", "", {}};
+  auto entry = [&](const std::string& label, std::vector<report::Ref> values, const std::string& line) {
+    for (auto& v : values) v.path = "road_events." + v.path;
+    table.entries.push_back({label, std::move(values), line});
+  };
+  entry("peak body acceleration", {"peak_body_acceleration"}, "");
+  entry("largest compression / extension", {"max_compression", "max_extension"}, "{0} / {1}");
+  entry("tyre load min / max", {"min_tyre_load", "max_tyre_load"}, "{0} / {1}");
+  entry("wheel lift-offs (time airborne)", {"lift_offs", "airborne_time"}, "{0} ({1})");
   rep.tables.push_back(std::move(table));
-  Curve trace{"events", "Time history over the road events",
-              {"time_s", "road_mm", "body_mm", "wheel_mm", "body_acceleration_m_s2", "suspension_travel_mm",
-               "tyre_load_N"},
-              {}, 0, {1, 2, 3}, "mm"};
-  for (std::size_t i = 0; i < t.time.size(); ++i)
-    trace.rows.push_back({t.time[i], t.road[i] * 1e3, t.body_displacement[i] * 1e3, t.wheel_displacement[i] * 1e3,
-                          t.body_acceleration[i], t.suspension_travel[i] * 1e3, t.tyre_load[i]});
-  rep.curves.push_back(std::move(trace));
+  if (!ViewRows(args)) return;
+  AddTimeHistory(rep.data, "road_events_curve", t, SampleStride(args, t.time.size()));
+  rep.curves.push_back({"events",
+                        "Time history over the road events",
+                        "road_events_curve",
+                        "time",
+                        {"road", "body", "wheel"},
+                        "mm",
+                        {},
+                        {}});
 }
 
 }  // namespace chassis::cli::ride_cli

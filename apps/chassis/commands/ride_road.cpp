@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
@@ -16,8 +17,8 @@
 namespace chassis::cli::ride_cli {
 namespace {
 
+using report::Object;
 using units::Dimension;
-constexpr double kKmh = 3.6;
 
 struct Args {
   CommonArgs common;
@@ -27,32 +28,45 @@ struct Args {
   bool random_amplitudes = false;
 };
 
-nlohmann::json ClassificationJson(const ride::RoadClassification& c) {
-  nlohmann::json bands = nlohmann::json::array();
-  for (const auto& b : c.bands) bands.push_back({{"n_cycles_per_m", b.centre}, {"psd_m3", b.psd}, {"bins", b.bins}});
-  return {{"road_class", ride::RoadClassName(c.road_class)},
-          {"psd_n0_m3", c.gd_n0},
-          {"fitted_psd_n0_m3", c.fitted_gd_n0},
-          {"fitted_waviness", c.fitted_waviness},
-          {"rms_elevation_mm", c.rms_elevation * 1e3},
-          {"welch_segments", c.segments},
-          {"bands", bands}};
+// The classification of a profile (ISO 8608 Annex C): under `stem` in the data, its headlines and its bands'
+// table.
+void AddClassification(report::Report& rep, const std::string& stem, const std::string& what,
+                       const ride::RoadClassification& c) {
+  Object& o = rep.data.Child(stem);
+  o.Text("road_class", ride::RoadClassName(c.road_class))
+      .Add("psd_n0", c.gd_n0, Dimension::kRoadPsd, "m^3")
+      .Add("fitted_psd_n0", c.fitted_gd_n0, Dimension::kRoadPsd, "m^3")
+      .Number("fitted_waviness", c.fitted_waviness, 3)
+      .Add("rms_elevation", c.rms_elevation, Dimension::kLength, "mm")
+      .Integer("welch_segments", static_cast<std::int64_t>(c.segments));
+  auto& bands = o.Rows("bands");
+  for (const auto& b : c.bands)
+    bands.Row()
+        .Add("n", b.centre, Dimension::kSpatialFrequency, "cycles/m", 3)
+        .Add("psd", b.psd, Dimension::kRoadPsd, "m^3")
+        .Integer("bins", static_cast<std::int64_t>(b.bins));
+  rep.AddHeadline(what + ": class",
+                  {stem + ".road_class", {stem + ".psd_n0", "cm^3"}, stem + ".fitted_waviness"},
+                  "{0} (G_d(n0) = {1} with w = 2; free fit w = {2})")
+      .AddHeadline(what + ": r.m.s. elevation", {stem + ".rms_elevation"});
+  rep.tables.push_back({what + ": one-third-octave bands",
+                        stem + ".bands",
+                        {{"n", "n cycles/m"}, {"psd", "PSD m^3"}, {"bins", "bins"}}});
 }
 
-void AddClassification(Report& rep, const std::string& what, const ride::RoadClassification& c) {
-  AddSummary(rep, what + ": class", 0, "");
-  rep.summary.back().second = ride::RoadClassName(c.road_class) + " (G_d(n0) = " + Cell(c.gd_n0 * 1e6, 4) +
-                              "e-6 m^3 with w = 2; free fit w = " + Cell(c.fitted_waviness, 3) + ")";
-  AddSummary(rep, what + ": r.m.s. elevation", c.rms_elevation * 1e3, "mm");
-  TextTable t{what + ": one-third-octave bands", {"n cycles/m", "PSD 1e-6 m^3", "bins"}, {}};
-  for (const auto& b : c.bands) t.rows.push_back({Cell(b.centre, 3), Cell(b.psd * 1e6, 4), std::to_string(b.bins)});
-  rep.tables.push_back(std::move(t));
+// A spectrum over wavenumber or frequency as rows for the views: x against the PSD.
+void AddSpectrumRows(Object& data, const std::string& stem, const std::string& x, Dimension xd,
+                     const std::string& xu, const std::vector<double>& xs, Dimension psd_d,
+                     const std::string& psd_u, const std::vector<double>& psd) {
+  auto& rows = data.Rows(stem);
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    rows.Row().Add(x, xs[i], xd, xu).Add("psd", psd[i], psd_d, psd_u);
 }
 
 void Run(const Args& a) {
-  Report rep;
-  Explanation* explain = a.common.explain ? &rep.explanation : nullptr;
-  auto& j = rep.json;
+  report::Report rep;
+  Explanation* explain = WantsExplanation(a.common) ? &rep.explanation : nullptr;
+  auto& j = rep.data;
   if (!a.classify.empty()) {
     // A measured profile: classify it, nothing else.
     if (!a.road_class.empty() || !a.kappa.empty()) throw InputError("--classify takes no --class or --kappa");
@@ -60,16 +74,19 @@ void Run(const Args& a) {
     const ride::RoadProfile p = io::ReadRoadProfileCsv(a.classify, spacing);
     const ride::RoadClassification c = ride::ClassifyProfile(p, {}, explain);
     rep.title = "Road profile " + a.classify;
-    j["file"] = a.classify;
-    j["length_m"] = ride::ProfileLength(p);
-    j["spacing_m"] = p.spacing;
-    j["classification"] = ClassificationJson(c);
-    j["road_class"] = ride::RoadClassName(c.road_class);
-    j["psd_n0_m3"] = c.gd_n0;
-    AddClassification(rep, "Measured profile", c);
-    Curve psd{"psd", "Welch PSD of the profile", {"n_cycles_per_m", "psd_m3"}, {}, 0, {1}, "PSD (m^3)"};
-    for (std::size_t i = 0; i < c.frequency.size(); ++i) psd.rows.push_back({c.frequency[i], c.psd[i]});
-    rep.curves.push_back(std::move(psd));
+    rep.sources.push_back(report::SourceFile("road profile", a.classify));
+    j.Text("file", a.classify)
+        .Add("length", ride::ProfileLength(p), Dimension::kLength, "m")
+        .Add("spacing", p.spacing, Dimension::kLength, "m")
+        .Text("road_class", ride::RoadClassName(c.road_class))
+        .Add("psd_n0", c.gd_n0, Dimension::kRoadPsd, "m^3");
+    AddClassification(rep, "classification", "Measured profile", c);
+    if (ViewRows(a.common)) {
+      AddSpectrumRows(j, "psd_curve", "n", Dimension::kSpatialFrequency, "cycles/m", c.frequency,
+                      Dimension::kRoadPsd, "m^3", c.psd);
+      rep.curves.push_back(
+          {"psd", "Welch PSD of the profile", "psd_curve", "n", {"psd"}, "PSD (m^3)", {}, {}});
+    }
     Emit(rep, a.common);
     return;
   }
@@ -82,15 +99,15 @@ void Run(const Args& a) {
     s = ride::IsoRoadSpectrum(c);
     name = "ISO 8608 class " + ride::RoadClassName(c);
     const auto& lim = ride::Limits(c);
-    j["road_class"] = ride::RoadClassName(c);
-    j["class_lower_m3"] = lim.lower;
-    j["class_upper_m3"] = std::isfinite(lim.upper) ? nlohmann::json(lim.upper) : nlohmann::json(nullptr);
+    j.Text("road_class", ride::RoadClassName(c))
+        .Add("class_lower", lim.lower, Dimension::kRoadPsd, "m^3")
+        .Add("class_upper", std::isfinite(lim.upper) ? std::optional(lim.upper) : std::nullopt,
+             Dimension::kRoadPsd, "m^3");
   } else {
     const double kappa = ParseOption("--kappa", a.kappa, Dimension::kDimensionless);
     s = ride::BookRoadSpectrum(kappa);
-    name = "S(n) = " + Cell(kappa) + " n^-2.5 (book Eq. 3.72)";
-    j["kappa"] = kappa;
-    j["road_class"] = ride::RoadClassName(ride::ClassifyRoughness(s.gd_n0));
+    name = "S(n) = " + text::FormatNumber(kappa) + " n^-2.5 (book Eq. 3.72)";
+    j.Number("kappa", kappa).Text("road_class", ride::RoadClassName(ride::ClassifyRoughness(s.gd_n0)));
   }
   double speed = 0.0;
   if (!a.speed.empty()) {
@@ -102,52 +119,68 @@ void Run(const Args& a) {
     throw InputError("--points " + std::to_string(a.points) + " is outside [2, 100000]");
 
   rep.title = "Road roughness: " + name;
-  j["psd_n0_m3"] = s.gd_n0;
-  j["n0_cycles_per_m"] = s.n0;
-  j["waviness"] = s.waviness;
   const double var = ride::ElevationVariance(s, ride::kIsoBandLow, ride::kIsoBandHigh);
-  j["rms_elevation_mm"] = std::sqrt(var) * 1e3;
-  AddSummary(rep, "G_d(n0) at n0 = 0.1 cycles/m", s.gd_n0 * 1e6, "1e-6 m^3");
-  AddSummary(rep, "Waviness w", s.waviness, "");
-  AddSummary(rep, "R.m.s. elevation, 0.011-2.83 cycles/m", std::sqrt(var) * 1e3, "mm");
+  j.Add("psd_n0", s.gd_n0, Dimension::kRoadPsd, "m^3")
+      .Add("n0", s.n0, Dimension::kSpatialFrequency, "cycles/m")
+      .Number("waviness", s.waviness)
+      .Add("rms_elevation", std::sqrt(var), Dimension::kLength, "mm");
+  rep.AddHeadline("G_d(n0) at n0 = " + ShownText(s.n0, Dimension::kSpatialFrequency, "cycles/m", 4),
+                  {{"psd_n0", "cm^3"}})
+      .AddHeadline("Waviness w", {"waviness"})
+      .AddHeadline("R.m.s. elevation, " + text::FormatNumber(ride::kIsoBandLow, 3) + "-" +
+                       ShownText(ride::kIsoBandHigh, Dimension::kSpatialFrequency, "cycles/m", 3),
+                   {"rms_elevation"});
 
-  TextTable classes{"ISO 8608 classes: G_d(n0) in 1e-6 m^3", {"class", "lower", "mean", "upper"}, {}};
-  nlohmann::json jc = nlohmann::json::array();
-  for (const auto& c : ride::RoadClassTable()) {
-    classes.rows.push_back({std::string(1, c.letter), Cell(c.lower * 1e6), Cell(c.geometric_mean * 1e6),
-                            std::isfinite(c.upper) ? Cell(c.upper * 1e6) : "-"});
-    jc.push_back({{"class", std::string(1, c.letter)}, {"lower_m3", c.lower}, {"mean_m3", c.geometric_mean},
-                  {"upper_m3", std::isfinite(c.upper) ? nlohmann::json(c.upper) : nlohmann::json(nullptr)}});
-  }
-  j["classes"] = jc;
-  rep.tables.push_back(std::move(classes));
+  auto& classes = j.Rows("classes");
+  for (const auto& c : ride::RoadClassTable())
+    classes.Row()
+        .Text("class", std::string(1, c.letter))
+        .Add("lower", c.lower, Dimension::kRoadPsd, "m^3")
+        .Add("mean", c.geometric_mean, Dimension::kRoadPsd, "m^3")
+        .Add("upper", std::isfinite(c.upper) ? std::optional(c.upper) : std::nullopt, Dimension::kRoadPsd,
+             "m^3");
+  rep.tables.push_back({"ISO 8608 classes: G_d(n0) in m^3",
+                        "classes",
+                        {{"class", "class"}, {"lower", "lower"}, {"mean", "mean"}, {"upper", "upper"}}});
 
-  Curve spatial{"spatial", "Spatial displacement PSD", {"n_cycles_per_m", "psd_m3"}, {}, 0, {1}, "PSD (m^3)"};
-  nlohmann::json js = {{"n_cycles_per_m", nlohmann::json::array()}, {"psd_m3", nlohmann::json::array()}};
-  for (int i = 0; i < a.points; ++i) {
-    const double n = ride::kIsoBandLow * std::pow(ride::kIsoBandHigh / ride::kIsoBandLow, double(i) / (a.points - 1));
-    spatial.rows.push_back({n, ride::SpatialPsd(s, n)});
-    js["n_cycles_per_m"].push_back(n);
-    js["psd_m3"].push_back(ride::SpatialPsd(s, n));
+  // The spectra at `points` wavenumbers spaced evenly on a log scale over the ISO band.
+  std::vector<double> n(static_cast<std::size_t>(a.points)), spatial(n.size()), f(n.size()),
+      temporal(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    n[i] = ride::kIsoBandLow * std::pow(ride::kIsoBandHigh / ride::kIsoBandLow, double(i) / (a.points - 1));
+    spatial[i] = ride::SpatialPsd(s, n[i]);
+    f[i] = n[i] * speed;
+    if (speed > 0.0) temporal[i] = ride::TemporalPsd(s, f[i], speed);
   }
-  j["spatial_spectrum"] = js;
-  rep.curves.push_back(std::move(spatial));
+  j.Child("spatial_spectrum")
+      .List("n", n, Dimension::kSpatialFrequency, "cycles/m")
+      .List("psd", spatial, Dimension::kRoadPsd, "m^3");
+  if (ViewRows(a.common)) {
+    AddSpectrumRows(j, "spatial_curve", "n", Dimension::kSpatialFrequency, "cycles/m", n, Dimension::kRoadPsd,
+                    "m^3", spatial);
+    rep.curves.push_back(
+        {"spatial", "Spatial displacement PSD", "spatial_curve", "n", {"psd"}, "PSD (m^3)", {}, {}});
+  }
   if (speed > 0.0) {
-    j["speed_kmh"] = speed * kKmh;
-    Curve temporal{"temporal", "Temporal displacement PSD at the speed", {"frequency_Hz", "psd_m2_per_Hz"}, {}, 0, {1},
-                   "PSD (m^2/Hz)"};
-    nlohmann::json jt = {{"frequency_Hz", nlohmann::json::array()}, {"psd_m2_per_Hz", nlohmann::json::array()}};
-    for (int i = 0; i < a.points; ++i) {
-      const double n = ride::kIsoBandLow * std::pow(ride::kIsoBandHigh / ride::kIsoBandLow, double(i) / (a.points - 1));
-      const double f = n * speed;
-      temporal.rows.push_back({f, ride::TemporalPsd(s, f, speed)});
-      jt["frequency_Hz"].push_back(f);
-      jt["psd_m2_per_Hz"].push_back(ride::TemporalPsd(s, f, speed));
+    j.Add("speed", speed, Dimension::kSpeed, "km/h");
+    j.Child("temporal_spectrum")
+        .List("frequency", f, Dimension::kFrequency, "Hz")
+        .List("psd", temporal, Dimension::kDisplacementPsd, "m^2/Hz");
+    rep.AddHeadline("Temporal band", {"speed"},
+                    "at {0}: " + ShownText(f.front(), Dimension::kFrequency, "Hz", 3) + " to " +
+                        ShownText(f.back(), Dimension::kFrequency, "Hz", 3));
+    if (ViewRows(a.common)) {
+      AddSpectrumRows(j, "temporal_curve", "frequency", Dimension::kFrequency, "Hz", f,
+                      Dimension::kDisplacementPsd, "m^2/Hz", temporal);
+      rep.curves.push_back({"temporal",
+                            "Temporal displacement PSD at the speed",
+                            "temporal_curve",
+                            "frequency",
+                            {"psd"},
+                            "PSD (m^2/Hz)",
+                            {},
+                            {}});
     }
-    j["temporal_spectrum"] = jt;
-    rep.summary.emplace_back("Temporal band at " + Cell(speed * kKmh) + " km/h",
-                             Cell(ride::kIsoBandLow * speed, 3) + " to " + Cell(ride::kIsoBandHigh * speed, 3) + " Hz");
-    rep.curves.push_back(std::move(temporal));
   }
 
   if (!a.length.empty()) {
@@ -157,33 +190,47 @@ void Run(const Args& a) {
     o.spacing = a.spacing.empty() ? 0.05 : Positive("--spacing", a.spacing, Dimension::kLength);
     o.seed = a.seed;
     o.random_amplitudes = a.random_amplitudes;
-    Curve profile{"profile", "Generated road profile", {"distance_m", "height_mm"}, {}, 0, {1}, "height (mm)"};
-    ride::RoadProfile left;
+    ride::RoadProfile left, right;
     if (!a.track_width.empty()) {
       const double b = Positive("--track-width", a.track_width, Dimension::kLength);
-      const auto two = ride::GenerateTwoTracks(s, b, o);
-      left = two.left;
-      profile.columns = {"distance_m", "left_mm", "right_mm"};
-      for (std::size_t i = 0; i < left.heights.size(); ++i)
-        profile.rows.push_back({ride::SampleDistance(left, i), two.left.heights[i] * 1e3, two.right.heights[i] * 1e3});
-      profile.y_columns = {1, 2};
-      j["track_width_m"] = b;
-      j["generated_right_rms_mm"] = ride::Statistics(two.right).rms * 1e3;
+      auto two = ride::GenerateTwoTracks(s, b, o);
+      left = std::move(two.left);
+      right = std::move(two.right);
+      j.Add("track_width", b, Dimension::kLength, "m")
+          .Add("generated_right_rms", ride::Statistics(right).rms, Dimension::kLength, "mm");
     } else {
       left = ride::GenerateProfile(s, o);
-      for (std::size_t i = 0; i < left.heights.size(); ++i)
-        profile.rows.push_back({ride::SampleDistance(left, i), left.heights[i] * 1e3});
     }
-    const double synth = std::sqrt(ride::SynthesisVariance(s, o));
-    j["generated_length_m"] = ride::ProfileLength(left);
-    j["generated_rms_mm"] = ride::Statistics(left).rms * 1e3;
-    j["synthesis_rms_mm"] = synth * 1e3;
-    j["seed"] = a.seed;
-    rep.curves.push_back(std::move(profile));
+    j.Add("generated_length", ride::ProfileLength(left), Dimension::kLength, "m")
+        .Add("generated_rms", ride::Statistics(left).rms, Dimension::kLength, "mm")
+        .Add("synthesis_rms", std::sqrt(ride::SynthesisVariance(s, o)), Dimension::kLength, "mm")
+        .Integer("seed", static_cast<std::int64_t>(a.seed));
+    if (ViewRows(a.common)) {
+      // One track's heights as `height`; two tracks as `left` and `right`.
+      auto& rows = j.Rows("profile_curve");
+      const bool two = !right.heights.empty();
+      const std::size_t every = SampleStride(a.common, left.heights.size());
+      for (std::size_t i = 0; i < left.heights.size(); i += every) {
+        auto& row = rows.Row().Add("distance", ride::SampleDistance(left, i), Dimension::kLength, "m");
+        if (two)
+          row.Add("left", left.heights[i], Dimension::kLength, "mm")
+              .Add("right", right.heights[i], Dimension::kLength, "mm");
+        else
+          row.Add("height", left.heights[i], Dimension::kLength, "mm");
+      }
+      rep.curves.push_back(
+          {"profile",
+           "Generated road profile",
+           "profile_curve",
+           "distance",
+           two ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{"height"},
+           "height (mm)",
+           {},
+           {}});
+    }
     try {
       const ride::RoadClassification c = ride::ClassifyProfile(left, {}, explain);
-      j["classification"] = ClassificationJson(c);
-      AddClassification(rep, "Generated profile", c);
+      AddClassification(rep, "classification", "Generated profile", c);
     } catch (const InputError& e) {
       rep.warnings.push_back(std::string("the generated profile is too short to classify: ") + e.what());
     }
@@ -194,21 +241,26 @@ void Run(const Args& a) {
 }  // namespace
 
 void AddRoad(CLI::App& ride) {
-  auto* c = ride.add_subcommand("road",
-                                "Road roughness (book 3.12.1): ISO 8608 class spectra, temporal PSD at a speed, "
-                                "generated profiles and the classification of a profile");
+  auto* c =
+      ride.add_subcommand("road",
+                          "Road roughness (book 3.12.1): ISO 8608 class spectra, temporal PSD at a speed, "
+                          "generated profiles and the classification of a profile");
   auto a = std::make_shared<Args>();
   AddOutputOptions(c, a->common);
   c->add_option("--class,--road", a->road_class, "ISO 8608 class A (very good) to H (very poor)");
-  c->add_option("--kappa", a->kappa, "Or the book's S(n) = kappa n^-2.5 (Eq. 3.72), kappa in m^3 (cycles/m)^2.5");
+  c->add_option("--kappa", a->kappa,
+                "Or the book's S(n) = kappa n^-2.5 (Eq. 3.72), kappa in m^3 (cycles/m)^2.5");
   c->add_option("--speed", a->speed, "Speed for the temporal spectrum, e.g. \"80 km/h\"");
   c->add_option("--length", a->length, "Generate a profile of this length, e.g. \"1 km\" (curve profile)");
-  c->add_option("--spacing", a->spacing,
-                "Sample spacing of a generated profile (default 0.05 m) or of a measured one (default: its own)");
+  c->add_option(
+      "--spacing", a->spacing,
+      "Sample spacing of a generated profile (default 0.05 m) or of a measured one (default: its own)");
   c->add_option("--seed", a->seed, "Seed of the generated profile")->capture_default_str();
   c->add_flag("--random-amplitudes", a->random_amplitudes, "Rayleigh amplitudes (a Gaussian process)");
-  c->add_option("--track-width", a->track_width, "Generate left and right tracks this far apart (isotropic coherence)");
-  c->add_option("--classify", a->classify, "Classify a measured profile CSV (distance_m, height_m or height_mm)");
+  c->add_option("--track-width", a->track_width,
+                "Generate left and right tracks this far apart (isotropic coherence)");
+  c->add_option("--classify", a->classify,
+                "Classify a measured profile CSV (distance_m, height_m or height_mm)");
   c->add_option("--points", a->points, "Points of the spectrum curves")->capture_default_str();
   c->callback([a] { Run(*a); });
 }
