@@ -46,6 +46,8 @@ PAGES = [
                           "22 kN/m", "--tyre", "192 kN/m", "--damper", "1500 N s/m", "--road", "C", "--length",
                           "300 m", "--carpet", "--event", "bump:20:0.5:0.08"]),
     ("ride-road", ["ride", "road", "--class", "C", "--speed", "80 km/h", "--length", "500 m"]),
+    ("tyre-model", ["tyre-model", "data/tyres/mf61_MagicFormula61_Parameters.tir", "--sweep",
+                    "slip-angle=-10:10:0.5deg"]),
     ("sound-analyse", ["sound", "analyse", "examples/nvh/idle.wav", "--calibration", "examples/nvh/cal94.wav"]),
     ("sound-room", ["sound", "room", "--volume", "240 m^3", "--surface", "80 m^2:0.1", "--surface", "80 m^2:0.6",
                     "--surface", "108 m^2:0.05", "--power-level", "90dB"]),
@@ -55,7 +57,7 @@ PAGES = [
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
                 "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
                 "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance",
-                "ride", "ride-quarter-car", "ride-road", "sound-analyse", "sound-room"}
+                "ride", "ride-quarter-car", "ride-road", "tyre-model", "sound-analyse", "sound-room"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",

@@ -1,6 +1,6 @@
-// chassis tyre-model FILE.tir: Magic Formula forces and moments at an operating point, over a sweep, or over many
-// points from a CSV file. As CSV the points are streamed: read in batches, evaluated with the batch kernel, written
-// batch by batch, so the memory stays flat however many rows the file has.
+// chassis tyre-model FILE.tir: Magic Formula forces and moments at an operating point, over a sweep, or over
+// many points from a CSV file. As CSV the points are streamed: read in batches, evaluated with the batch
+// kernel, written batch by batch, so the memory stays flat however many rows the file has.
 
 #include <unistd.h>
 
@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iostream>
 
-#include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
 #include "chassis/core/text.hpp"
 #include "chassis/io/csv.hpp"
@@ -22,19 +21,21 @@
 namespace chassis::cli {
 namespace {
 
-using units::Dimension;
+using report::Object;
 using tyre::TyreInput;
-constexpr double kDeg = 180.0 / kPi;
+using units::Dimension;
 
 struct SweepVariable {
   const char* name;
   Dimension dimension;
   double TyreInput::*field;
 };
-constexpr SweepVariable kSweepVariables[] = {
-    {"slip-angle", Dimension::kAngle, &TyreInput::alpha}, {"slip-ratio", Dimension::kDimensionless, &TyreInput::kappa},
-    {"camber", Dimension::kAngle, &TyreInput::gamma},     {"fz", Dimension::kForce, &TyreInput::fz},
-    {"speed", Dimension::kSpeed, &TyreInput::vx},         {"pressure", Dimension::kPressure, &TyreInput::pressure}};
+constexpr SweepVariable kSweepVariables[] = {{"slip-angle", Dimension::kAngle, &TyreInput::alpha},
+                                             {"slip-ratio", Dimension::kDimensionless, &TyreInput::kappa},
+                                             {"camber", Dimension::kAngle, &TyreInput::gamma},
+                                             {"fz", Dimension::kForce, &TyreInput::fz},
+                                             {"speed", Dimension::kSpeed, &TyreInput::vx},
+                                             {"pressure", Dimension::kPressure, &TyreInput::pressure}};
 
 struct Sweep {
   const SweepVariable* variable = nullptr;
@@ -47,14 +48,15 @@ Sweep ParseSweep(const std::string& text) {
   const auto eq = text.find('=');
   std::vector<std::string> names;
   for (const auto& v : kSweepVariables) names.emplace_back(v.name);
-  if (eq == std::string::npos) throw InputError(where + ": expected NAME=START:END:STEP[unit], e.g. slip-angle=-15:15:0.5deg");
+  if (eq == std::string::npos)
+    throw InputError(where + ": expected NAME=START:END:STEP[unit], e.g. slip-angle=-15:15:0.5deg");
   Sweep s;
   const std::string name = text.substr(0, eq);
   for (const auto& v : kSweepVariables)
     if (name == v.name) s.variable = &v;
   if (!s.variable)
-    throw InputError(where + ": unknown variable '" + name + "'" + text::DidYouMean(name, names) + "; use one of " +
-                     text::Join(names));
+    throw InputError(where + ": unknown variable '" + name + "'" + text::DidYouMean(name, names) +
+                     "; use one of " + text::Join(names));
   const std::string range = text.substr(eq + 1);
   const auto c1 = range.find(':'), c2 = range.find(':', c1 == std::string::npos ? 0 : c1 + 1);
   if (c1 == std::string::npos || c2 == std::string::npos)
@@ -76,8 +78,9 @@ Sweep ParseSweep(const std::string& text) {
   return s;
 }
 
-// --points as CSV: streamed by the library (tyre_points_csv.hpp), to stdout or to a temporary file beside --output
-// that replaces it only when every row has been written, so a failed run never leaves half a file under its name.
+// --points as CSV: streamed by the library (tyre_points_csv.hpp), to stdout or to a temporary file beside
+// --output that replaces it only when every row has been written, so a failed run never leaves half a file
+// under its name.
 void StreamPoints(const tyre::MagicFormula& model, const std::string& path, const std::string& output) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the CSV file");
@@ -106,31 +109,131 @@ void StreamPoints(const tyre::MagicFormula& model, const std::string& path, cons
   }
 }
 
-nlohmann::json PointJson(const tyre::TyreForces& f, const tyre::TyreCharacteristics& ch) {
-  return {{"Fx_N", f.fx},
-          {"Fy_N", f.fy},
-          {"Fz_N", f.fz},
-          {"Mz_Nm", f.mz},
-          {"Mx_Nm", f.mx},
-          {"My_Nm", f.my},
-          {"mux", f.mux},
-          {"muy", f.muy},
-          {"pneumatic_trail_m", f.trail},
-          {"residual_aligning_moment_Nm", f.mzr},
-          {"cornering_stiffness_N_rad", ch.kya},
-          {"slip_stiffness_N", ch.kxk},
-          {"camber_stiffness_N_rad", ch.kyg},
-          {"relaxation_length_longitudinal_m", ch.sigma_kappa},
-          {"relaxation_length_lateral_m", ch.sigma_alpha},
-          {"loaded_radius_m", ch.loaded_radius},
-          {"effective_rolling_radius_m", ch.effective_rolling_radius},
-          {"contact_length_m", ch.contact_length}};
+// The forces and moments of one operating point (ISO-W tyre axes), as the fields of a row or of the report.
+Object& AddForces(Object& o, const tyre::TyreForces& f) {
+  return o.Add("Fx", f.fx, Dimension::kForce, "N")
+      .Add("Fy", f.fy, Dimension::kForce, "N")
+      .Add("Mz", f.mz, Dimension::kTorque, "N m")
+      .Add("Mx", f.mx, Dimension::kTorque, "N m")
+      .Add("My", f.my, Dimension::kTorque, "N m")
+      .Number("mux", f.mux)
+      .Number("muy", f.muy)
+      .Add("pneumatic_trail", f.trail, Dimension::kLength, "m");
+}
+
+// The operating point: forces, moments and the tyre's characteristics there.
+void AddPoint(report::Report& rep, const tyre::TyreForces& f, const tyre::TyreCharacteristics& ch) {
+  auto& j = rep.data;
+  j.Add("Fx", f.fx, Dimension::kForce, "N")
+      .Add("Fy", f.fy, Dimension::kForce, "N")
+      .Add("Fz", f.fz, Dimension::kForce, "N")
+      .Add("Mz", f.mz, Dimension::kTorque, "N m")
+      .Add("Mx", f.mx, Dimension::kTorque, "N m")
+      .Add("My", f.my, Dimension::kTorque, "N m")
+      .Number("mux", f.mux)
+      .Number("muy", f.muy)
+      .Add("pneumatic_trail", f.trail, Dimension::kLength, "m")
+      .Add("residual_aligning_moment", f.mzr, Dimension::kTorque, "N m")
+      .Add("cornering_stiffness", ch.kya, Dimension::kCorneringStiffness, "N/rad")
+      .LegacyKey("cornering_stiffness_N_rad")
+      .Add("slip_stiffness", ch.kxk, Dimension::kForce, "N")  // dFx/dkappa, per unit slip ratio
+      .Add("camber_stiffness", ch.kyg, Dimension::kCorneringStiffness, "N/rad")
+      .LegacyKey("camber_stiffness_N_rad")
+      .Add("relaxation_length_longitudinal", ch.sigma_kappa, Dimension::kLength, "m")
+      .Add("relaxation_length_lateral", ch.sigma_alpha, Dimension::kLength, "m")
+      .Add("loaded_radius", ch.loaded_radius, Dimension::kLength, "m")
+      .Add("effective_rolling_radius", ch.effective_rolling_radius, Dimension::kLength, "m")
+      .Add("contact_length", ch.contact_length, Dimension::kLength, "m");
+  rep.AddHeadline("Fx", {"Fx"})
+      .AddHeadline("Fy", {"Fy"})
+      .AddHeadline("Mz", {"Mz"})
+      .AddHeadline("Mx", {"Mx"})
+      .AddHeadline("My", {"My"})
+      .AddHeadline("mu_x, mu_y", {"mux", "muy"})
+      .AddHeadline("pneumatic trail", {{"pneumatic_trail", "mm"}})
+      .AddHeadline("cornering stiffness", {"cornering_stiffness"})
+      .AddHeadline("slip stiffness", {"slip_stiffness"})
+      .AddHeadline("camber stiffness", {"camber_stiffness"})
+      .AddHeadline("relaxation lengths (x, y)",
+                   {{"relaxation_length_longitudinal", "mm"}, {"relaxation_length_lateral", "mm"}})
+      .AddHeadline("loaded / effective rolling radius",
+                   {{"loaded_radius", "mm"}, {"effective_rolling_radius", "mm"}}, "{0} / {1}")
+      .AddHeadline("contact patch length", {{"contact_length", "mm"}});
+}
+
+// --points with --json or --html: the whole report is held before it is written; the points still go through
+// the batch kernel.
+void AddPoints(report::Report& rep, const tyre::MagicFormula& model, const std::string& path) {
+  const io::CsvTable t = io::ReadCsv(path);
+  if (t.rows.empty())
+    throw InputError(path + ": the file has a header but no data rows; expected one operating point per row");
+  const std::size_t cfz = t.Column("fz"), ck = t.Column("kappa"), ca = t.Column("alpha");
+  const std::size_t cg = t.FindColumn({"gamma"}), cv = t.FindColumn({"vx"}), cp = t.FindColumn({"pressure"});
+  const std::size_t none = static_cast<std::size_t>(-1);
+  std::vector<double> in_columns[6];
+  for (const auto& r : t.rows) {
+    const std::size_t index[6] = {cfz, ck, ca, cg, cv, cp};
+    for (std::size_t k = 0; k < 6; ++k) in_columns[k].push_back(index[k] == none ? 0.0 : r[index[k]]);
+  }
+  tyre::TyreForcesBatch forces;
+  model.EvaluateBatch(
+      {in_columns[0], in_columns[1], in_columns[2], in_columns[3], in_columns[4], in_columns[5]}, forces);
+  rep.title += ": " + std::to_string(t.rows.size()) + " points evaluated";
+  rep.sources.push_back(report::SourceFile("operating points", path));
+  // The inputs in SI under the names of the CSV file's columns.
+  auto& list = rep.data.Rows("points");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const tyre::TyreForces f = forces.At(i);
+    auto& row = list.Row()
+                    .Add("fz", in_columns[0][i], Dimension::kForce, "N")
+                    .LegacyKey("fz")
+                    .Number("kappa", in_columns[1][i])
+                    .Add("alpha", in_columns[2][i], Dimension::kAngle, "rad")
+                    .LegacyKey("alpha")
+                    .Add("gamma", in_columns[3][i], Dimension::kAngle, "rad")
+                    .LegacyKey("gamma");
+    AddForces(row, f).Texts("limited", tyre::DescribeLimits(f.limited));
+  }
+  rep.curves.push_back({"points",
+                        "Forces and moments at the points of " + path,
+                        "points",
+                        "kappa",
+                        {"Fx", "Fy"},
+                        "force (N)",
+                        {},
+                        {}});
+}
+
+// The forces and moments over a sweep of one input from the operating point.
+void AddSweep(report::Report& rep, const tyre::MagicFormula& model, const TyreInput& in, const Sweep& s) {
+  const Dimension d = s.variable->dimension;
+  auto& list = rep.data.Rows("sweep");
+  for (double value : s.values) {
+    tyre::TyreInput p = in;
+    p.*(s.variable->field) = value;
+    auto& row = list.Row();
+    // An angle in degrees (`slip-angle_deg`); the other inputs in SI under their bare names.
+    if (d == Dimension::kAngle)
+      row.Add(s.variable->name, value, d, "deg");
+    else
+      row.Add(s.variable->name, value, d, std::string(units::SiUnit(d))).LegacyKey(s.variable->name);
+    AddForces(row, model.Evaluate(p));
+  }
+  rep.curves.push_back({"sweep",
+                        std::string("Forces and moments against ") + s.variable->name,
+                        "sweep",
+                        s.variable->name,
+                        {"Fx", "Fy"},
+                        "force (N)",
+                        {},
+                        {}});
 }
 
 void Register(CLI::App& app) {
-  auto* c = app.add_subcommand("tyre-model",
-                               "Magic Formula 5.2/6.1/6.2 forces and moments from a TIR property file: one operating "
-                               "point, a --sweep, or --points from a CSV file (ISO-W tyre axes)");
+  auto* c = app.add_subcommand(
+      "tyre-model",
+      "Magic Formula 5.2/6.1/6.2 forces and moments from a TIR property file: one operating "
+      "point, a --sweep, or --points from a CSV file (ISO-W tyre axes)");
   struct Args {
     CommonArgs common;
     std::string tir;
@@ -141,17 +244,23 @@ void Register(CLI::App& app) {
   auto args = std::make_shared<Args>();
   c->add_option("tir", args->tir, "Tyre property file (TeimOrbit .tir)")->required();
   c->add_option("--fz", args->fz, "Vertical load, e.g. \"5000 N\" (default: the file's FNOMIN)");
-  c->add_option("--slip-ratio", args->slip_ratio, "Longitudinal slip kappa (SAE: + driving)")->capture_default_str();
+  c->add_option("--slip-ratio", args->slip_ratio, "Longitudinal slip kappa (SAE: + driving)")
+      ->capture_default_str();
   c->add_option("--slip-angle", args->slip_angle, "Slip angle alpha, e.g. \"-3 deg\"")->capture_default_str();
   c->add_option("--camber", args->camber, "Inclination angle gamma, e.g. \"1 deg\"")->capture_default_str();
   c->add_option("--speed", args->speed, "Forward speed, e.g. \"60 km/h\" (default: the file's LONGVL)");
-  c->add_option("--pressure", args->pressure, "Inflation pressure, e.g. \"2.2 bar\" (default: the file's INFLPRES)");
-  c->add_option("--sweep", args->sweep, "A curve: NAME=START:END:STEP[unit], NAME one of slip-angle, slip-ratio, "
-                                        "camber, fz, speed, pressure, e.g. slip-angle=-15:15:0.5deg");
-  c->add_option("--points", args->points, "CSV with columns fz,kappa,alpha[,gamma,vx,pressure] in SI: one row of "
-                                          "results per point (CSV unless --json)");
-  c->add_option("--side", args->side, "Mount the tyre on the LEFT or RIGHT (mirrors it when the file's TYRESIDE "
-                                      "differs)")->check(CLI::IsMember({"LEFT", "RIGHT"}));
+  c->add_option("--pressure", args->pressure,
+                "Inflation pressure, e.g. \"2.2 bar\" (default: the file's INFLPRES)");
+  c->add_option("--sweep", args->sweep,
+                "A curve: NAME=START:END:STEP[unit], NAME one of slip-angle, slip-ratio, "
+                "camber, fz, speed, pressure, e.g. slip-angle=-15:15:0.5deg");
+  c->add_option("--points", args->points,
+                "CSV with columns fz,kappa,alpha[,gamma,vx,pressure] in SI: one row of "
+                "results per point (CSV unless --json)");
+  c->add_option("--side", args->side,
+                "Mount the tyre on the LEFT or RIGHT (mirrors it when the file's TYRESIDE "
+                "differs)")
+      ->check(CLI::IsMember({"LEFT", "RIGHT"}));
   c->add_flag("--no-limits", args->no_limits, "Do not clamp the inputs to the file's *_RANGE sections");
   c->add_flag("--pure", args->pure, "Pure-slip forces only (no combined-slip weighting)");
   AddCommonOptions(c, args->common, false);
@@ -159,7 +268,8 @@ void Register(CLI::App& app) {
     tyre::MagicFormulaOptions options;
     options.limit_inputs = !args->no_limits;
     options.combined_slip = !args->pure;
-    if (!args->side.empty()) options.mounted_side = args->side == "LEFT" ? tyre::TyreSide::kLeft : tyre::TyreSide::kRight;
+    if (!args->side.empty())
+      options.mounted_side = args->side == "LEFT" ? tyre::TyreSide::kLeft : tyre::TyreSide::kRight;
     const tyre::MagicFormula model = tyre::MagicFormula::FromFile(args->tir, options);
 
     tyre::TyreInput in;
@@ -168,118 +278,40 @@ void Register(CLI::App& app) {
     in.alpha = ParseOption("--slip-angle", args->slip_angle, Dimension::kAngle);
     in.gamma = ParseOption("--camber", args->camber, Dimension::kAngle);
     in.vx = args->speed.empty() ? 0.0 : ParseOption("--speed", args->speed, Dimension::kSpeed);
-    in.pressure = args->pressure.empty() ? 0.0 : ParseOption("--pressure", args->pressure, Dimension::kPressure);
+    in.pressure =
+        args->pressure.empty() ? 0.0 : ParseOption("--pressure", args->pressure, Dimension::kPressure);
     tyre::CheckTyreInput(in);
 
-    Report rep;
+    report::Report rep;
     rep.title = model.Name() + " tyre, " + args->tir;
+    rep.sources.push_back(report::SourceFile("tyre property file", args->tir));
     for (const auto& w : model.params().warnings) rep.warnings.push_back(w);
-    auto& j = rep.json;
-    j["model"] = model.Name();
-    j["file"] = args->tir;
-    j["mirrored"] = model.mirrored();
-
-    const std::vector<std::string> columns = {"Fx_N", "Fy_N", "Mz_Nm", "Mx_Nm", "My_Nm", "mux", "muy",
-                                              "pneumatic_trail_m"};
-    auto row_of = [](const tyre::TyreForces& f) {
-      return std::vector<double>{f.fx, f.fy, f.mz, f.mx, f.my, f.mux, f.muy, f.trail};
-    };
+    rep.data.Text("model", model.Name()).Text("file", args->tir).Flag("mirrored", model.mirrored());
 
     if (!args->points.empty()) {
       const bool csv = !args->common.json && args->common.html.empty();
       if (csv) {
         if (!args->common.curve.empty() && args->common.curve != "points")
-          throw InputError("--curve " + args->common.curve + ": no such curve; with --points the one curve is points");
+          throw InputError("--curve " + args->common.curve +
+                           ": no such curve; with --points the one curve is points");
         StreamPoints(model, args->points, args->common.output);
         return;
       }
-      // JSON and HTML hold the whole report before writing it; the points still go through the batch kernel.
-      const io::CsvTable t = io::ReadCsv(args->points);
-      if (t.rows.empty())
-        throw InputError(args->points +
-                         ": the file has a header but no data rows; expected one operating point per row");
-      const std::size_t cfz = t.Column("fz"), ck = t.Column("kappa"), ca = t.Column("alpha");
-      const std::size_t cg = t.FindColumn({"gamma"}), cv = t.FindColumn({"vx"}), cp = t.FindColumn({"pressure"});
-      const std::size_t none = static_cast<std::size_t>(-1);
-      std::vector<double> in_columns[6];
-      for (const auto& r : t.rows) {
-        const std::size_t index[6] = {cfz, ck, ca, cg, cv, cp};
-        for (std::size_t k = 0; k < 6; ++k) in_columns[k].push_back(index[k] == none ? 0.0 : r[index[k]]);
-      }
-      tyre::TyreForcesBatch forces;
-      model.EvaluateBatch({in_columns[0], in_columns[1], in_columns[2], in_columns[3], in_columns[4], in_columns[5]},
-                          forces);
-      Curve curve{"points", "Forces and moments at the points of " + args->points,
-                  {"fz", "kappa", "alpha", "gamma", "vx", "pressure"}, {}, 1, {}, ""};
-      curve.columns.insert(curve.columns.end(), columns.begin(), columns.end());
-      curve.columns.push_back("limited");
-      nlohmann::json list = nlohmann::json::array();
-      for (std::size_t i = 0; i < t.rows.size(); ++i) {
-        const auto col = [&](std::size_t k) { return in_columns[k][i]; };
-        const tyre::TyreForces f = forces.At(i);
-        std::vector<double> row{col(0), col(1), col(2), col(3), col(4), col(5)};
-        const auto values = row_of(f);
-        row.insert(row.end(), values.begin(), values.end());
-        row.push_back(f.limited ? 1.0 : 0.0);
-        curve.rows.push_back(std::move(row));
-        nlohmann::json jp = {{"fz", col(0)}, {"kappa", col(1)}, {"alpha", col(2)}, {"gamma", col(3)}};
-        for (std::size_t k = 0; k < columns.size(); ++k) jp[columns[k]] = values[k];
-        jp["limited"] = tyre::DescribeLimits(f.limited);
-        list.push_back(jp);
-      }
-      j["points"] = list;
-      rep.summary.emplace_back("points evaluated", std::to_string(t.rows.size()));
-      rep.curves.push_back(std::move(curve));
+      AddPoints(rep, model, args->points);
       Emit(rep, args->common);
       return;
     }
 
-    const tyre::TyreForces f = model.Evaluate(in);
-    const tyre::TyreCharacteristics ch = model.Characteristics(in);
-    const nlohmann::json point = PointJson(f, ch);
-    for (const auto& [k, v] : point.items()) j[k] = v;
+    AddPoint(rep, model.Evaluate(in), model.Characteristics(in));
     for (const auto& w : model.LimitWarnings(in)) rep.warnings.push_back(w);
-    j["inputs"] = {{"fz_N", in.fz}, {"slip_ratio", in.kappa}, {"slip_angle_deg", in.alpha * kDeg},
-                   {"camber_deg", in.gamma * kDeg}, {"speed_kmh", in.vx * 3.6}, {"pressure_bar", in.pressure / 1e5}};
-    AddSummary(rep, "Fx", f.fx, "N");
-    AddSummary(rep, "Fy", f.fy, "N");
-    AddSummary(rep, "Mz", f.mz, "N m");
-    AddSummary(rep, "Mx", f.mx, "N m");
-    AddSummary(rep, "My", f.my, "N m");
-    AddSummary(rep, "mu_x, mu_y", f.mux, "");
-    rep.summary.back().second += ", " + Cell(f.muy);
-    AddSummary(rep, "pneumatic trail", f.trail * 1000.0, "mm");
-    AddSummary(rep, "cornering stiffness", ch.kya, "N/rad");
-    AddSummary(rep, "slip stiffness", ch.kxk, "N");
-    AddSummary(rep, "camber stiffness", ch.kyg, "N/rad");
-    AddSummary(rep, "relaxation lengths (x, y)", ch.sigma_kappa * 1000.0, "mm");
-    rep.summary.back().second += ", " + Cell(ch.sigma_alpha * 1000.0) + " mm";
-    AddSummary(rep, "loaded / effective rolling radius", ch.loaded_radius * 1000.0, "mm");
-    rep.summary.back().second += " / " + Cell(ch.effective_rolling_radius * 1000.0) + " mm";
-    AddSummary(rep, "contact patch length", ch.contact_length * 1000.0, "mm");
-
-    if (!args->sweep.empty()) {
-      const Sweep s = ParseSweep(args->sweep);
-      Curve curve{"sweep", std::string("Forces and moments against ") + s.variable->name, {}, {}, 0, {1, 2}, "force (N)"};
-      const bool angle = s.variable->dimension == Dimension::kAngle;
-      curve.columns.push_back(std::string(s.variable->name) + (angle ? "_deg" : ""));
-      curve.columns.insert(curve.columns.end(), columns.begin(), columns.end());
-      nlohmann::json list = nlohmann::json::array();
-      for (double value : s.values) {
-        tyre::TyreInput p = in;
-        p.*(s.variable->field) = value;
-        const tyre::TyreForces fs = model.Evaluate(p);
-        std::vector<double> row{angle ? value * kDeg : value};
-        const auto values = row_of(fs);
-        row.insert(row.end(), values.begin(), values.end());
-        curve.rows.push_back(row);
-        nlohmann::json jp = {{curve.columns[0], row[0]}};
-        for (std::size_t k = 0; k < columns.size(); ++k) jp[columns[k]] = values[k];
-        list.push_back(jp);
-      }
-      j["sweep"] = list;
-      rep.curves.push_back(std::move(curve));
-    }
+    rep.data.Child("inputs")
+        .Add("fz", in.fz, Dimension::kForce, "N")
+        .Number("slip_ratio", in.kappa)
+        .Add("slip_angle", in.alpha, Dimension::kAngle, "deg")
+        .Add("camber", in.gamma, Dimension::kAngle, "deg")
+        .Add("speed", in.vx, Dimension::kSpeed, "km/h")
+        .Add("pressure", in.pressure, Dimension::kPressure, "bar");
+    if (!args->sweep.empty()) AddSweep(rep, model, in, ParseSweep(args->sweep));
     rep.explanation = tyre::ExplainOperatingPoint(model, in);
     Emit(rep, args->common);
   });
