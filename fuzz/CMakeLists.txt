@@ -23,6 +23,9 @@ file(GLOB chassis_fuzz_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/tyre/tir_file.cpp
      ${PROJECT_SOURCE_DIR}/src/tyre/tyre_model.cpp
      ${PROJECT_SOURCE_DIR}/src/tyre/magic_formula*.cpp)
+# The AVX2 and AVX-512 copies of the batch kernel need their own flags (src/CMakeLists.txt); the fuzz library takes
+# the portable kernel only (without CHASSIS_HAVE_AVX_KERNELS the dispatch never asks for the others).
+list(FILTER chassis_fuzz_sources EXCLUDE REGEX "_avx[0-9]+\\.cpp$")
 add_library(chassis_fuzz_tyre STATIC ${chassis_fuzz_sources})
 target_include_directories(chassis_fuzz_tyre PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(chassis_fuzz_tyre PUBLIC cxx_std_20)
