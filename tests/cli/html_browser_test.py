@@ -51,13 +51,14 @@ PAGES = [
     ("sound-analyse", ["sound", "analyse", "examples/nvh/idle.wav", "--calibration", "examples/nvh/cal94.wav"]),
     ("sound-room", ["sound", "room", "--volume", "240 m^3", "--surface", "80 m^2:0.1", "--surface", "80 m^2:0.6",
                     "--surface", "108 m^2:0.05", "--power-level", "90dB"]),
+    ("silencer", ["silencer", "examples/nvh/silencer.toml"]),
 ]
 
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
                 "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
                 "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance",
-                "ride", "ride-quarter-car", "ride-road", "tyre-model", "sound-analyse", "sound-room"}
+                "ride", "ride-quarter-car", "ride-road", "tyre-model", "sound-analyse", "sound-room", "silencer"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
