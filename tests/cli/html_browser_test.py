@@ -34,6 +34,8 @@ PAGES = [
     ("crash-tube", ["crash", "tube", "--width", "60 mm", "--wall", "1.5 mm", "--length", "300 mm"]),
     ("crash-design", ["crash", "design", "--mass", "1000 kg", "--speed", "56 km/h", "--wall", "2 mm"]),
     ("crash-tests", ["crash", "tests"]),
+    ("frame", ["frame", "examples/structures/spaceframe.toml", "--modes", "6"]),
+    ("section", ["section", "round_tube", "--outer-diameter", "25.4 mm", "--wall", "1.6 mm"]),
     ("vibration-sdof", ["vibration", "sdof", "--mass", "10 kg", "--stiffness", "40 kN/m", "--damping-ratio", "0.05"]),
     ("vibration-isolation", ["vibration", "isolation", "--mass", "150 kg", "--speed", "750 rpm"]),
     ("vibration-absorber", ["vibration", "absorber", "--mass-ratio", "0.1"]),
@@ -55,7 +57,7 @@ PAGES = [
 ]
 
 # Pages whose reports have curves: a page without charts fails for these.
-NEEDS_CHARTS = {"performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
+NEEDS_CHARTS = {"frame", "performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
                 "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
                 "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance",
                 "ride", "ride-quarter-car", "ride-road", "tyre-model", "sound-analyse", "sound-room", "silencer"}
