@@ -87,12 +87,15 @@ void CheckMass(ParameterChecker& c, const Vehicle& v) {
   c.InRange("dimensions.track_front", v.dimensions.track_front, Range{0.3, 3.5, false, true}, Dimension::kLength,
             "m");
   c.InRange("dimensions.track_rear", v.dimensions.track_rear, Range{0.3, 3.5, false, true}, Dimension::kLength, "m");
-  c.InRange("mass.cg_height", m.cg_height, Range::Positive(3.0), Dimension::kLength, "m");
+  // Plausible, not merely possible: a road vehicle's CG is at least 5 cm up and within the middle 90 % of the
+  // wheelbase (a CG on an axle leaves the other with no load: the bicycle and yaw models have no answer).
+  c.InRange("mass.cg_height", m.cg_height, Range::Closed(0.05, 3.0), Dimension::kLength, "m");
   if (std::isfinite(L) && L > 0.0) {
     c.Require(!(m.cg_height >= L), "mass.cg_height",
               "mass.cg_height = " + FormatQuantity(m.cg_height, Dimension::kLength, "m") +
                   " is not below the wheelbase of " + FormatQuantity(L, Dimension::kLength, "m"));
-    c.InRange("mass.cg_to_front_axle", m.cg_to_front_axle, Range::Open(0.0, L), Dimension::kLength, "m");
+    c.InRange("mass.cg_to_front_axle", m.cg_to_front_axle, Range::Closed(0.05 * L, 0.95 * L), Dimension::kLength,
+              "m");
   }
   if (m.rotating_mass_factor)
     c.InRange("mass.rotating_mass_factor", *m.rotating_mass_factor, Range::Closed(1.0, 3.0),

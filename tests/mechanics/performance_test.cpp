@@ -124,7 +124,7 @@ TEST(Performance, InvalidVehicleIsRejectedWithTheKey) {
     AnalysePerformance(v);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "mass.cg_to_front_axle = 3 m is outside the allowed range (0, 2.6) m");
+    EXPECT_STREQ(e.what(), "mass.cg_to_front_axle = 3 m is outside the allowed range [0.13, 2.47] m");
   }
 }
 
