@@ -54,6 +54,8 @@ PAGES = [
     ("sound-room", ["sound", "room", "--volume", "240 m^3", "--surface", "80 m^2:0.1", "--surface", "80 m^2:0.6",
                     "--surface", "108 m^2:0.05", "--power-level", "90dB"]),
     ("silencer", ["silencer", "examples/nvh/silencer.toml"]),
+    ("drive-by", ["drive-by", "--power", "100 kW", "--mass", "1400 kg", "--gear", "2.0 m/s^2:72dB:66dB", "--gear",
+                  "1.2 m/s^2:69dB:65dB"]),
 ]
 
 # Pages whose reports have curves: a page without charts fails for these.
