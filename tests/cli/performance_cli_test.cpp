@@ -91,7 +91,7 @@ TEST(Cli, BadVehicleFileExitsTwoWithOneMessageAndNoOutput) {
   const CliRun r = Chassis("performance " + kCar + " --set mass.cg_height=\"5.5 m\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err, "chassis: --set mass.cg_height: mass.cg_height = 5.5 m is outside the allowed range (0, 3] m\n");
+  EXPECT_EQ(r.err, "chassis: --set mass.cg_height: mass.cg_height = 5.5 m is outside the allowed range [0.05, 3] m\n");
   const CliRun missing = Chassis("performance /nonexistent.toml");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
