@@ -159,8 +159,8 @@ constexpr std::array kUnits = {
     UnitEntry{"m/s^1.75", Dimension::kVibrationDose, 1.0, true},
 };
 
-// Canonical spelling of a unit: trimmed, '*', '.' and the middle dot between factors become one space, runs of
-// spaces collapse, and the superscripts two and three become ^2 and ^3.
+// Canonical spelling of a unit: trimmed, '*', '.' (but a decimal point) and the middle dot between factors
+// become one space, runs of spaces collapse, and the superscripts two and three become ^2 and ^3.
 std::string Normalise(std::string_view unit) {
   std::string s;
   for (std::size_t i = 0; i < unit.size(); ++i) {
@@ -171,6 +171,14 @@ std::string Normalise(std::string_view unit) {
       if (n == 0xB3) { s += "^3"; ++i; continue; }
       if (n == 0xB7) { s += ' '; ++i; continue; }
       if (n == 0xB0) { s += "deg"; ++i; continue; }  // the degree sign
+    }
+    // A '.' between two digits is a decimal point of an exponent ("m/s^1.75"), not a product.
+    const bool decimal = c == '.' && i > 0 && i + 1 < unit.size() &&
+                         std::isdigit(static_cast<unsigned char>(unit[i - 1])) &&
+                         std::isdigit(static_cast<unsigned char>(unit[i + 1]));
+    if (decimal) {
+      s += '.';
+      continue;
     }
     if (c == '*' || c == '.' || std::isspace(c)) {
       if (!s.empty() && s.back() != ' ') s += ' ';

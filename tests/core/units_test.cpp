@@ -84,6 +84,9 @@ TEST(Units, ExactConversionFactors) {
   ExpectFactor("0.5 g/deg", D::kAccelerationPerAngle, 0.5 * kStandardGravity / (kPi / 180.0));
   ExpectFactor("12 N m/g", D::kTorquePerAcceleration, 12.0 / kStandardGravity);
   ExpectFactor("40 A", D::kCurrent, 40.0);
+  // A decimal point in an exponent stays one (it is not the '.' of a product such as "N.m").
+  ExpectFactor("0.8 m/s^1.75", D::kVibrationDose, 0.8);
+  EXPECT_EQ(KeySuffix("m/s^1.75"), "m_per_s1.75");
 }
 
 TEST(Units, DerivedUnitsGiveTheKeySuffixesOfTheJsonContract) {
