@@ -27,7 +27,7 @@ set(chartjs_source ${CMAKE_CURRENT_BINARY_DIR}/chartjs_source.cpp)
 set_source_files_properties(${chartjs_source} PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings"
                             SKIP_PRECOMPILE_HEADERS ON)
 
-add_executable(chassis_cli main.cpp command_registry.cpp common.cpp output.cpp html_report.cpp report.cpp
+add_executable(chassis_cli main.cpp command_registry.cpp common.cpp write_output.cpp
                ${command_sources} ${report_sources} ${chartjs_source})
 set_target_properties(chassis_cli PROPERTIES OUTPUT_NAME chassis)
 target_include_directories(chassis_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 
 #include "chassis/core/error.hpp"
 #include "report/render.hpp"
+#include "write_output.hpp"
 
 namespace chassis::cli {
 
@@ -28,17 +29,6 @@ void AddOutputOptions(CLI::App* c, CommonArgs& args) {
 }
 
 io::VehicleFile LoadVehicle(const CommonArgs& args) { return io::LoadVehicleFile(args.vehicle_path, args.sets); }
-
-void Emit(const Report& report, const CommonArgs& args) {
-  OutputOptions o;
-  o.explain = args.explain;
-  o.curve = args.curve;
-  o.format = args.json ? Format::kJson : args.csv ? Format::kCsv : !args.html.empty() ? Format::kHtml : Format::kText;
-  if (!args.curve.empty() && o.format != Format::kCsv)
-    throw InputError("--curve " + args.curve + " selects a curve for --csv; add --csv");
-  const std::string text = Render(report, o);  // everything is computed before anything is written
-  WriteOutput(text, !args.html.empty() ? args.html : args.output);
-}
 
 void Emit(const report::Report& report, const CommonArgs& args) {
   report::RenderOptions o;

@@ -7,8 +7,6 @@
 
 #include "chassis/core/units.hpp"
 #include "chassis/io/vehicle_file.hpp"
-#include "output.hpp"
-#include "report.hpp"
 #include "report/report.hpp"
 
 namespace CLI {
@@ -40,7 +38,6 @@ void AddOutputOptions(CLI::App* command, CommonArgs& args);
 io::VehicleFile LoadVehicle(const CommonArgs& args);
 
 /// Renders the report in the requested format and writes it (stdout, --output or --html), atomically.
-void Emit(const Report& report, const CommonArgs& args);
 void Emit(const report::Report& report, const CommonArgs& args);
 
 /// Whether the calculation note is wanted: --explain, or an HTML page (every page carries its note).

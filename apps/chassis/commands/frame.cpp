@@ -18,7 +18,7 @@
 #include "chassis/structures/frame_solve.hpp"
 #include "command_registry.hpp"
 #include "common.hpp"
-#include "output.hpp"
+#include "write_output.hpp"
 
 namespace chassis::cli {
 namespace {
