@@ -1,12 +1,29 @@
 #include "report/document.hpp"
 
 #include <stdexcept>
+#include <tuple>
+#include <vector>
 
 #include "chassis/core/text.hpp"
 
 namespace chassis::cli::report {
 
-double Quantity::Display() const { return units::FromSi(si.value(), unit, dimension); }
+namespace {
+
+// The factor of a display unit, looked up in the units table once per unit and dimension: a curve of a time history
+// shows hundreds of thousands of values in a handful of units.
+double DisplayFactor(const std::string& unit, units::Dimension d) {
+  thread_local std::vector<std::tuple<std::string, units::Dimension, double>> cache;
+  for (const auto& [u, dimension, factor] : cache)
+    if (dimension == d && u == unit) return factor;
+  const double factor = units::ToSiFactor(unit, d);
+  if (cache.size() < 64) cache.emplace_back(unit, d, factor);
+  return factor;
+}
+
+}  // namespace
+
+double Quantity::Display() const { return si.value() / DisplayFactor(unit, dimension); }
 
 std::string Quantity::Text() const {
   if (!si) return "-";
