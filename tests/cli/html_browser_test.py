@@ -40,6 +40,10 @@ PAGES = [
     ("vibration-isolation", ["vibration", "isolation", "--mass", "150 kg", "--speed", "750 rpm"]),
     ("vibration-absorber", ["vibration", "absorber", "--mass-ratio", "0.1"]),
     ("engine-balance", ["engine", "balance", "examples/nvh/v8_crossplane.toml"]),
+    ("brake-squeal", ["brake", "squeal"]),
+    ("brake-terms", ["brake", "terms"]),
+    ("torsional", ["torsional", "--inertias", "0.05,0.02,0.02,0.02,0.02,0.25", "--stiffnesses",
+                   "8e5,1.2e6,1.2e6,1.2e6,1.5e6"]),
     ("suspension", ["suspension", "examples/vehicles/hatchback.toml", "--ay", "0.6g"]),
     ("steering", ["steering", "tests/cli/data/steering_hatchback.toml"]),
     ("steering-box", ["steering", "mechanism", "tests/cli/data/steering_van.toml"]),
@@ -61,7 +65,7 @@ PAGES = [
 # Pages whose reports have curves: a page without charts fails for these.
 NEEDS_CHARTS = {"frame", "performance", "performance-towing", "loads", "traction", "corner", "coastdown", "fatigue",
                 "crash-pulse", "crash-occupant", "suspension", "steering", "steering-box",
-                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance",
+                "vibration-sdof", "vibration-isolation", "vibration-absorber", "engine-balance", "brake-squeal", "torsional",
                 "ride", "ride-quarter-car", "ride-road", "tyre-model", "sound-analyse", "sound-room", "silencer"}
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
