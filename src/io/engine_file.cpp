@@ -69,18 +69,7 @@ EngineFile Read(const TomlDocument& doc) {
 }  // namespace
 
 EngineFile LoadEngineFile(const std::string& path, const std::vector<std::string>& overrides) {
-  std::optional<TomlDocument> doc;
-  try {
-    doc.emplace(TomlDocument::FromFile(path, overrides));
-  } catch (const InputError& e) {
-    // The shared reader speaks of a vehicle file; this one is an engine's.
-    std::string message = e.what();
-    const std::string vehicle = "the vehicle file";
-    if (const auto at = message.find(vehicle); at != std::string::npos)
-      message.replace(at, vehicle.size(), "the engine file");
-    throw InputError(message);
-  }
-  return Read(*doc);
+  return Read(TomlDocument::FromFile(path, overrides, "engine file"));
 }
 
 EngineFile ParseEngineFile(std::string_view toml_text, const std::string& source_name,

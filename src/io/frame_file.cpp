@@ -219,17 +219,7 @@ FrameFile Read(const TomlDocument& doc) {
 }  // namespace
 
 FrameFile LoadFrameFile(const std::string& path, const std::vector<std::string>& overrides) {
-  std::optional<TomlDocument> doc;
-  try {
-    doc.emplace(TomlDocument::FromFile(path, overrides));
-  } catch (const InputError& e) {
-    std::string message = e.what();
-    const std::string vehicle = "the vehicle file";
-    if (const auto at = message.find(vehicle); at != std::string::npos)
-      message.replace(at, vehicle.size(), "the frame file");
-    throw InputError(message);
-  }
-  return Read(*doc);
+  return Read(TomlDocument::FromFile(path, overrides, "frame file"));
 }
 
 FrameFile ParseFrameFile(std::string_view toml_text, const std::string& source_name,

@@ -1,5 +1,6 @@
 #include "io/toml_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -40,9 +41,14 @@ std::vector<std::string> SplitPath(const std::string& path) {
 
 }  // namespace
 
-TomlDocument TomlDocument::FromFile(const std::string& path, const std::vector<std::string>& overrides) {
+TomlDocument TomlDocument::FromFile(const std::string& path, const std::vector<std::string>& overrides,
+                                    std::string_view kind) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a folder; give the " + std::string(kind) + " (a .toml file)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the vehicle file (does it exist, and may it be read?)");
+  if (!in)
+    throw InputError(path + ": cannot open the " + std::string(kind) + " (does it exist, and may it be read?)");
   std::ostringstream text;
   text << in.rdbuf();
   return FromText(text.str(), path, overrides);

@@ -19,7 +19,9 @@ namespace chassis::io {
 class TomlDocument {
  public:
   /// @throws chassis::InputError when the file cannot be read or is not valid TOML (with its line)
-  static TomlDocument FromFile(const std::string& path, const std::vector<std::string>& overrides);
+  /// `kind` names the file in messages: "vehicle file", "trailer file", "frame file".
+  static TomlDocument FromFile(const std::string& path, const std::vector<std::string>& overrides,
+                               std::string_view kind = "vehicle file");
   /// @throws chassis::InputError when the text is not valid TOML or an override is malformed
   static TomlDocument FromText(std::string_view text, std::string source_name,
                                const std::vector<std::string>& overrides);

@@ -83,6 +83,8 @@ TEST(CliBadInput, OutputOntoAFolderIsRefused) {
   ExpectBadInput("performance " + Data("hatchback.toml") + " -o " + dir, "is a folder");
   ExpectBadInput("performance " + Data("hatchback.toml") + " --html " + dir, "give the name of the output file");
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+  // A folder given as the vehicle file is named as one (every TOML input reads through the same loader).
+  ExpectBadInput("performance " + dir, "is a folder; give the vehicle file");
   std::filesystem::remove(dir);
 }
 
