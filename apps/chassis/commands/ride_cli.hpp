@@ -30,11 +30,6 @@ inline std::size_t SampleStride(const CommonArgs& a, std::size_t samples) {
   return a.html.empty() ? 1 : std::max<std::size_t>(1, samples / 4000);
 }
 
-// A vibration dose value (m/s^1.75, ISO 2631-1) goes into the data as a plain number under its key of earlier
-// releases, `vdv_m_s175`, with its unit in the labels that show it: core's units table cannot look up
-// "m/s^1.75" (its normaliser reads the '.' as a product, "m/s^1 75"), so Dimension::kVibrationDose is not
-// usable yet.
-
 /// Parses a quantity that must be > 0, naming the option: "--spring -22 kN/m: must be > 0".
 double Positive(const std::string& option, const std::string& text, units::Dimension d);
 

@@ -61,13 +61,13 @@ void AddTimeDomain(report::Report& rep, const ride::RoadProfile& profile, std::u
   if (!t.comfort) return;
   const auto& c = *t.comfort;
   td.Add("weighted_acceleration_rms", c.weighted_rms, Dimension::kAcceleration, "m/s^2")
-      .Number("vdv", c.vdv)  // m/s^1.75 (ride_cli.hpp)
+      .Add("vdv", c.vdv, Dimension::kVibrationDose, "m/s^1.75")
       .LegacyKey("vdv_m_s175")
       .Add("mtvv", c.mtvv, Dimension::kAcceleration, "m/s^2", 3)
       .Number("crest_factor", c.crest_factor, 3);
   // The comfort figures of the run at the top too, where the spectral ones are.
   rep.data
-      .Number("vdv", c.vdv)  // m/s^1.75 (ride_cli.hpp)
+      .Add("vdv", c.vdv, Dimension::kVibrationDose, "m/s^1.75")
       .LegacyKey("vdv_m_s175")
       .Add("mtvv", c.mtvv, Dimension::kAcceleration, "m/s^2", 3)
       .Number("crest_factor", c.crest_factor, 3);

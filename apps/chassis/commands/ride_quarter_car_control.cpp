@@ -142,7 +142,7 @@ void AddQuarterCarStudies(report::Report& rep, const QuarterCarStudyArgs& a,
                      .Add("damper_dissipation", s.damper_dissipation, Dimension::kEnergy, "J");
     if (s.comfort)
       semi.Add("weighted_acceleration_rms", s.comfort->weighted_rms, Dimension::kAcceleration, "m/s^2")
-          .Number("vdv", s.comfort->vdv)  // m/s^1.75 (ride_cli.hpp)
+          .Add("vdv", s.comfort->vdv, Dimension::kVibrationDose, "m/s^1.75")
           .LegacyKey("vdv_m_s175");
     rep.tables.push_back(
         Comparison(rep,

@@ -152,7 +152,7 @@ void Run(const Args& a) {
                     "ISO 8608 class " + ride::RoadClassName(c) + " at {0}, two tracks (" + a.coherence + ")");
     if (t.comfort) {
       j.Add("weighted_acceleration_rms", t.comfort->weighted_rms, Dimension::kAcceleration, "m/s^2")
-          .Number("vdv", t.comfort->vdv)  // m/s^1.75 (ride_cli.hpp)
+          .Add("vdv", t.comfort->vdv, Dimension::kVibrationDose, "m/s^1.75")
           .LegacyKey("vdv_m_s175")
           .Texts("comfort", t.comfort->comfort);
       rep.AddHeadline("Seat a_w (Wk)", {"weighted_acceleration_rms"},

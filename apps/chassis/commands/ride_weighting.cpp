@@ -69,7 +69,7 @@ void AddSignal(report::Report& rep, const Args& a, ride::Weighting w, Explanatio
       .Number("crest_factor", e.crest_factor)
       .Add("mtvv", e.mtvv, Dimension::kAcceleration, "m/s^2")
       .Add("mtvv_time", e.mtvv_time, Dimension::kTime, "s")
-      .Number("vdv", e.vdv)  // m/s^1.75 (ride_cli.hpp)
+      .Add("vdv", e.vdv, Dimension::kVibrationDose, "m/s^1.75")
       .LegacyKey("vdv_m_s175")
       .Number("mtvv_ratio", e.mtvv_ratio)
       .Number("vdv_ratio", e.vdv_ratio)
