@@ -72,7 +72,7 @@ void AddTimeDomain(report::Report& rep, const ride::RoadProfile& profile, std::u
       .Add("mtvv", c.mtvv, Dimension::kAcceleration, "m/s^2", 3)
       .Number("crest_factor", c.crest_factor, 3);
   rep.AddHeadline("VDV (time domain)", {"vdv", "mtvv", "crest_factor"},
-                  "{0} m/s^1.75 over " + ShownText(c.duration, Dimension::kTime, "s", 3) +
+                  "{0} over " + ShownText(c.duration, Dimension::kTime, "s", 3) +
                       "; MTVV {1}, crest factor {2}");
 }
 

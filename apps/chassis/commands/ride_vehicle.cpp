@@ -157,7 +157,7 @@ void Run(const Args& a) {
           .Texts("comfort", t.comfort->comfort);
       rep.AddHeadline("Seat a_w (Wk)", {"weighted_acceleration_rms"},
                       "(" + text::Join(t.comfort->comfort, " / ") + ")")
-          .AddHeadline("VDV at the seat", {"vdv"}, "{0} m/s^1.75");
+          .AddHeadline("VDV at the seat", {"vdv"});
     }
     rep.AddHeadline("Heave acceleration r.m.s.", {"heave_acceleration_rms"})
         .AddHeadline("Pitch acceleration r.m.s.", {"pitch_acceleration_rms"})

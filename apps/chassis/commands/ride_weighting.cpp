@@ -79,7 +79,7 @@ void AddSignal(report::Report& rep, const Args& a, ride::Weighting w, Explanatio
                   "(" + text::Join(e.comfort, " / ") + ", ISO 2631-1 Annex C)")
       .AddHeadline("Crest factor", {"crest_factor"})
       .AddHeadline("MTVV (tau " + ShownText(o.integration_time, Dimension::kTime, "s", 4) + ")", {"mtvv"})
-      .AddHeadline("VDV", {"vdv"}, "{0} m/s^1.75");
+      .AddHeadline("VDV", {"vdv"});
   if (e.additional_methods)
     rep.warnings.push_back(
         "crest factor above 9 or MTVV / a_w above 1.5 or VDV / (a_w T^1/4) above 1.75: ISO 2631-1 "
