@@ -1,5 +1,6 @@
 #include "structures/frame_assembly.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -141,33 +142,139 @@ void CheckConnected(const FrameModel& model, const std::vector<char>& constraine
   }
 }
 
-void StiffnessFactor::Factor(const SparseMatrix& k, const DofNumbering& numbering, const FrameModel& model) {
-  ldlt_.compute(k);
+namespace {
+
+// Reverse Cuthill-McKee order of the nodes (George and Liu, Computer Solution of Large Sparse Positive Definite
+// Systems, 1981, section 4.3): breadth-first from a pseudo-peripheral node, neighbours by increasing degree, then
+// reversed; every connected part in turn.
+std::vector<int> ReverseCuthillMcKee(const FrameModel& model) {
+  const int n = static_cast<int>(model.nodes.size());
+  std::vector<std::vector<int>> adjacent(n);
+  for (const auto& m : model.members) {
+    adjacent[m.node_a].push_back(static_cast<int>(m.node_b));
+    adjacent[m.node_b].push_back(static_cast<int>(m.node_a));
+  }
+  for (auto& a : adjacent) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  for (auto& a : adjacent)
+    std::sort(a.begin(), a.end(), [&](int x, int y) { return adjacent[x].size() < adjacent[y].size(); });
+  std::vector<int> order, level(n, -1);
+  order.reserve(n);
+  std::vector<char> placed(n, 0);
+  auto farthest = [&](int start) {  // the last node a breadth-first search from `start` reaches
+    std::vector<int> queue = {start};
+    std::fill(level.begin(), level.end(), -1);
+    level[start] = 0;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int v : adjacent[queue[q]])
+        if (level[v] < 0) {
+          level[v] = level[queue[q]] + 1;
+          queue.push_back(v);
+        }
+    return queue.back();
+  };
+  for (int seed = 0; seed < n; ++seed) {
+    if (placed[seed]) continue;
+    const int start = farthest(farthest(seed));
+    const std::size_t first = order.size();
+    order.push_back(start);
+    placed[start] = 1;
+    for (std::size_t q = first; q < order.size(); ++q)
+      for (int v : adjacent[order[q]])
+        if (!placed[v]) {
+          placed[v] = 1;
+          order.push_back(v);
+        }
+  }
+  std::reverse(order.begin(), order.end());
+  return order;
+}
+
+// The mechanism check of a factorisation: `pivots` in the factor's rows, `row_of` the factor row of each DoF of
+// `k` (the matrix factorised, in its own numbering), `dof_of` the reduced DoF of each of those indices.
+void CheckPivots(const SparseMatrix& k, const Eigen::VectorXd& pivots, const std::vector<int>& row_of,
+                 const std::vector<int>& dof_of, bool failed, const DofNumbering& numbering, const FrameModel& model) {
   const int n = static_cast<int>(k.rows());
-  // P K P^T = L D L^T, and P takes DoF i to row P(i); `original[row]` goes back.
-  const Eigen::VectorXd& pivots = ldlt_.vectorD();
-  const auto& p = ldlt_.permutationP().indices();
-  std::vector<int> original(n);
-  for (int i = 0; i < n; ++i) original[p(i)] = i;
-  if (ldlt_.info() != Eigen::Success) {
+  std::vector<int> index_of_row(n);
+  for (int i = 0; i < n; ++i) index_of_row[row_of[i]] = i;
+  if (failed) {
     // Eigen stops at the first exactly zero pivot; the rows after it were never computed.
     int row = 0;
     while (row + 1 < n && pivots(row) != 0.0) ++row;
-    ThrowMechanism(model, numbering.global[original[row]]);
+    ThrowMechanism(model, numbering.global[dof_of[index_of_row[row]]]);
   }
   // A pivot that vanishes against the DoF's own stiffness is a mechanism left by rounding (or a negative one).
   const Eigen::VectorXd diagonal = k.diagonal();
   int worst = -1;
   double worst_ratio = 1e-12;
   for (int row = 0; row < n; ++row) {
-    const int i = original[row];
+    const int i = index_of_row[row];
     const double ratio = diagonal(i) > 0.0 ? pivots(row) / diagonal(i) : -1.0;
     if (!(ratio >= worst_ratio)) {
       worst = i;
       worst_ratio = std::isfinite(ratio) ? ratio : -1.0;
     }
   }
-  if (worst >= 0) ThrowMechanism(model, numbering.global[worst]);
+  if (worst >= 0) ThrowMechanism(model, numbering.global[dof_of[worst]]);
+}
+
+}  // namespace
+
+void StiffnessFactor::Factor(const SparseMatrix& k, const DofNumbering& numbering, const FrameModel& model) {
+  const int n = static_cast<int>(k.rows());
+  // The band ordering: the reduced DoFs node by node in reverse Cuthill-McKee order.
+  position_.resize(n);
+  {
+    int next = 0;
+    for (int node : ReverseCuthillMcKee(model))
+      for (int d = 0; d < kDofsPerNode; ++d) {
+        const int e = numbering.eq[static_cast<std::size_t>(node) * kDofsPerNode + d];
+        if (e >= 0) position_.indices()(e) = next++;
+      }
+  }
+  // kp(position(r), position(c)) = k(r, c), kept in the lower triangle.
+  Triplets t;
+  t.reserve(static_cast<std::size_t>(k.nonZeros()));
+  const auto& pos = position_.indices();
+  for (int c = 0; c < k.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(k, c); it; ++it) {
+      const int pr = pos(static_cast<int>(it.row())), pc = pos(c);
+      t.emplace_back(std::max(pr, pc), std::min(pr, pc), it.value());
+    }
+  const SparseMatrix kp = FromTriplets(n, t);
+  rcm_.analyzePattern(kp);
+  amd_.analyzePattern(k);
+  band_ = rcm_.PredictedWork() <= amd_.PredictedWork();
+  std::vector<int> row_of(n), dof_of(n);
+  if (band_) {
+    rcm_.factorize(kp);
+    for (int i = 0; i < n; ++i) {
+      row_of[i] = i;                         // natural ordering: the factor's rows are kp's
+      dof_of[position_.indices()(i)] = i;    // kp's index of reduced DoF i is position(i)
+    }
+    CheckPivots(kp, rcm_.vectorD(), row_of, dof_of, rcm_.info() != Eigen::Success, numbering, model);
+  } else {
+    amd_.factorize(k);
+    const auto& p = amd_.permutationP().indices();
+    for (int i = 0; i < n; ++i) {
+      row_of[i] = p.size() == n ? p(i) : i;  // P K P^T = L D L^T: DoF i is row P(i)
+      dof_of[i] = i;
+    }
+    CheckPivots(k, amd_.vectorD(), row_of, dof_of, amd_.info() != Eigen::Success, numbering, model);
+  }
+}
+
+Eigen::VectorXd StiffnessFactor::Solve(const Eigen::VectorXd& rhs) const {
+  if (!band_) return amd_.solve(rhs);
+  const auto& pos = position_.indices();
+  Eigen::VectorXd permuted(rhs.size());
+  for (Eigen::Index i = 0; i < rhs.size(); ++i) permuted(pos(i)) = rhs(i);
+  const Eigen::VectorXd y = rcm_.solve(permuted);
+  Eigen::VectorXd x(rhs.size());
+  for (Eigen::Index i = 0; i < rhs.size(); ++i) x(i) = y(pos(i));
+  return x;
 }
 
 }  // namespace chassis::structures::detail
