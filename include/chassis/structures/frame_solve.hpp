@@ -2,8 +2,9 @@
 /// @file
 /// Static analysis of a 3D frame (frame_model.hpp) by the direct stiffness method: K u = F, assembled sparse from
 /// 12-DoF beam elements, the supports' fixed DoFs (and each load case's prescribed ones) eliminated, springs added
-/// to the diagonal. One sparse LDL^T factorisation (Eigen's SimplicialLDLT, AMD ordering) serves every load case
-/// with the same constrained DoFs. A singular stiffness (a mechanism) is an error naming a free node and direction.
+/// to the diagonal. One sparse LDL^T factorisation (Eigen's SimplicialLDLT; reverse Cuthill-McKee or AMD ordering,
+/// whichever its symbolic analysis predicts less work for) serves every load case with the same constrained DoFs.
+/// A singular stiffness (a mechanism) is an error naming a free node and direction.
 ///
 /// Loads: nodal forces and moments; uniform member loads as their fixed-end forces (wL/2, wL^2/12); gravity on the
 /// members (rho A g per metre) and on the lumped masses (m g). Prescribed displacements move their DoFs.
