@@ -12,6 +12,9 @@ jobs=$(nproc)
 launcher=()
 if command -v ccache >/dev/null 2>&1; then
   export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
+  # The CLI and the tests compile with precompiled headers; ccache caches those objects (and the headers) only
+  # with this sloppiness: the header's own defines and time macros are not taken into its hash.
+  export CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 
