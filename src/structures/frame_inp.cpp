@@ -2,23 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "chassis/core/constants.hpp"
 #include "chassis/core/error.hpp"
+#include "chassis/core/text.hpp"
 #include "structures/frame_element.hpp"
 
 namespace chassis::structures {
 namespace {
 
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
+// A number of the deck with 10 significant digits (printf's %.10g), through core's one number formatter.
+std::string Num(double v) { return text::FormatNumber(v, 10); }
 
 // The section line(s) of *BEAM SECTION and its type: a in the 1-direction (member y), b in the 2-direction (z).
 std::string SectionCard(const SectionProperties& s, std::string& type, std::string& note) {
